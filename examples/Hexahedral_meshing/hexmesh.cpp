@@ -1,0 +1,207 @@
+// hexmesh: the command line of the Hexahedral_meshing package.
+//
+//   hexmesh [INPUT] [-o PREFIX] [--tet-size R] [--hex-size R] [--feature-angle DEG]
+//           [--repair] [--stop-after STAGE] [--threads N] [--quiet]
+//
+// Exit codes: 0 success, 2 bad input or options (message on stderr, no file written),
+// 3 no valid hex mesh (the report is still written, with the reason).
+
+#include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/IO/tet_io.h>
+#include <CGAL/Hexahedral_meshing/IO/hex_io.h>
+#include <CGAL/Hexahedral_meshing/internal/io_utils.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <sys/stat.h>
+
+namespace HM = CGAL::Hexahedral_meshing;
+
+namespace {
+
+const char* usage =
+  "Usage: hexmesh [INPUT] [options]\n"
+  "Meshes the volume bounded by a closed surface (or a tet mesh) with hexahedra.\n"
+  "\n"
+  "INPUT              surface (.off .obj .stl .ply), tet mesh (.mesh .vtk), or\n"
+  "                   shape:cube, shape:box-with-hole, shape:cylinder, shape:torus;\n"
+  "                   default: data/fandisk.off\n"
+  "  -o, --output P   output prefix (default: the input's name in the current directory);\n"
+  "                   writes P.tets.mesh, P.singularities.vtk, P.hex.mesh, P.hex.vtk,\n"
+  "                   P.report.json\n"
+  "  --tet-size R     tet edge length relative to the bounding-box diagonal (default 0.03)\n"
+  "  --hex-size R     hex edge length relative to the bounding-box diagonal (default 0.05)\n"
+  "  --feature-angle D  sharp-edge threshold in degrees (default 60)\n"
+  "  --repair         repair a self-intersecting, open or non-manifold surface\n"
+  "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
+  "  --stop-after S   stop after stage S: tets, field, singularities, correction, map, hexes\n"
+  "  --threads N      worker threads (default 1; results do not depend on N)\n"
+  "  --quiet          no progress lines\n"
+  "  -h, --help       this help\n"
+  "\n"
+  "Exit status: 0 success, 2 bad input or options, 3 no valid hex mesh (see the report).\n";
+
+struct Bad_argument
+{
+  std::string message;
+};
+
+double parse_real(const std::string& opt, const char* value)
+{
+  if(!value) throw Bad_argument{opt + " needs a value"};
+  double x;
+  const char* end = value + std::char_traits<char>::length(value);
+  auto r = std::from_chars(value, end, x);
+  if(r.ec != std::errc() || r.ptr != end || !std::isfinite(x))
+    throw Bad_argument{opt + ": '" + value + "' is not a number"};
+  return x;
+}
+
+long parse_integer(const std::string& opt, const char* value)
+{
+  if(!value) throw Bad_argument{opt + " needs a value"};
+  long x;
+  const char* end = value + std::char_traits<char>::length(value);
+  auto r = std::from_chars(value, end, x);
+  if(r.ec != std::errc() || r.ptr != end) throw Bad_argument{opt + ": '" + value + "' is not an integer"};
+  return x;
+}
+
+bool file_exists(const std::string& f)
+{
+  struct stat st;
+  return ::stat(f.c_str(), &st) == 0;
+}
+
+std::string default_input()
+{
+  const std::string local = "data/fandisk.off";
+  if(file_exists(local)) return local;
+#ifdef HEXAHEDRAL_MESHING_DATA_DIR
+  const std::string installed = std::string(HEXAHEDRAL_MESHING_DATA_DIR) + "/fandisk.off";
+  if(file_exists(installed)) return installed;
+#endif
+  return local;
+}
+
+std::string default_prefix(const std::string& input)
+{
+  if(input.compare(0, 6, "shape:") == 0) return input.substr(6);
+  return std::filesystem::path(input).stem().string();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string input, prefix;
+  HM::Pipeline_options options;
+  bool quiet = false;
+  try
+  {
+    for(int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      const char* next = (i + 1 < argc) ? argv[i + 1] : nullptr;
+      if(a == "-h" || a == "--help") { std::cout << usage; return 0; }
+      else if(a == "-o" || a == "--output")
+      {
+        if(!next) throw Bad_argument{a + " needs a value"};
+        prefix = next; ++i;
+      }
+      else if(a == "--tet-size") { options.tetrahedralization.tet_size = parse_real(a, next); ++i; }
+      else if(a == "--hex-size") { options.hex_size = parse_real(a, next); ++i; }
+      else if(a == "--feature-angle") { options.tetrahedralization.feature_angle = parse_real(a, next); ++i; }
+      else if(a == "--repair") options.tetrahedralization.repair_surface = true;
+      else if(a == "--quiet") quiet = true;
+      else if(a == "--threads")
+      {
+        long n = parse_integer(a, next); ++i;
+        if(n < 1 || n > 1024) throw Bad_argument{"--threads must be between 1 and 1024"};
+        options.threads = int(n);
+      }
+      else if(a == "--stop-after")
+      {
+        if(!next) throw Bad_argument{a + " needs a value"};
+        std::string s = next; ++i;
+        int found = -1;
+        for(int k = 0; k < HM::NUMBER_OF_STAGES; ++k)
+          if(s == HM::stage_name(HM::Stage(k))) found = k;
+        if(found < 0)
+          throw Bad_argument{"--stop-after: unknown stage '" + s + "' (tets, field, singularities, correction, map, hexes)"};
+        options.stop_after = HM::Stage(found);
+      }
+      else if(!a.empty() && a[0] == '-' && a != "-")
+        throw Bad_argument{"unknown option '" + a + "' (see --help)"};
+      else if(input.empty()) input = a;
+      else throw Bad_argument{"more than one input file ('" + input + "', '" + a + "')"};
+    }
+    if(!(options.tetrahedralization.tet_size > 0 && options.tetrahedralization.tet_size <= 1))
+      throw Bad_argument{"--tet-size must be in (0, 1]"};
+    if(!(options.hex_size > 0 && options.hex_size <= 1)) throw Bad_argument{"--hex-size must be in (0, 1]"};
+    if(!(options.tetrahedralization.feature_angle >= 0 && options.tetrahedralization.feature_angle <= 180))
+      throw Bad_argument{"--feature-angle must be in [0, 180]"};
+  }
+  catch(const Bad_argument& e)
+  {
+    std::cerr << "hexmesh: " << e.message << "\n";
+    return 2;
+  }
+  if(input.empty()) input = default_input();
+  if(prefix.empty()) prefix = default_prefix(input);
+
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
+#else
+  if(options.threads > 1 && !quiet)
+    std::cerr << "hexmesh: built without TBB, --threads " << options.threads << " runs sequentially\n";
+#endif
+  if(!quiet)
+    options.progress = [](const std::string& stage, double seconds, const std::string& summary) {
+      std::printf("hexmesh: %-14s %8.2f s  %s\n", stage.c_str(), seconds, summary.c_str());
+      std::fflush(stdout);
+    };
+
+  HM::Pipeline_result r = HM::run_pipeline(input, options);
+  if(HM::is_input_error(r.code))
+  {
+    // bad input: a clear message, and nothing written
+    std::cerr << "hexmesh: " << (r.report.errors.empty() ? "bad input" : r.report.errors.front()) << "\n";
+    return 2;
+  }
+  int status = (r.code == HM::SUCCESS) ? 0 : 3;
+  try
+  {
+    const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
+    if(!dir.empty()) std::filesystem::create_directories(dir);
+    if(r.completed >= HM::STAGE_TETS) HM::IO::write_tetrahedral_mesh(prefix + ".tets.mesh", r.tets);
+    if(!r.hexes.hexes.empty())
+    {
+      HM::IO::write_hex_mesh(prefix + ".hex.mesh", r.hexes);
+      HM::IO::write_hex_mesh(prefix + ".hex.vtk", r.hexes);
+    }
+    HM::internal::write_file_atomically(prefix + ".report.json", r.report.to_json());
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "hexmesh: cannot write the output: " << e.what() << "\n";
+    return 3;
+  }
+  for(const std::string& w : r.report.warnings)
+    if(!quiet) std::cerr << "hexmesh: warning: " << w << "\n";
+  if(status != 0)
+    std::cerr << "hexmesh: " << (r.report.errors.empty() ? "failed" : r.report.errors.front())
+              << " (report: " << prefix << ".report.json)\n";
+  else if(!quiet)
+    std::printf("hexmesh: report written to %s.report.json\n", prefix.c_str());
+  return status;
+}

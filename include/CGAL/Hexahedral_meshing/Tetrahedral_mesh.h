@@ -1,0 +1,208 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The compact tetrahedral mesh every stage works on (DESIGN.md §2), its validity checks
+// and the clean-up applied to tet meshes that come from files or from the user.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_TETRAHEDRAL_MESH_H
+#define CGAL_HEXAHEDRAL_MESHING_TETRAHEDRAL_MESH_H
+
+#include <CGAL/Hexahedral_meshing/internal/config.h>
+#include <CGAL/Hexahedral_meshing/internal/kernel.h>
+#include <CGAL/Hexahedral_meshing/Error_code.h>
+#include <CGAL/Hexahedral_meshing/Octahedral_group.h>
+#include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// A tetrahedral mesh with contiguous indices.  Cells are positively oriented
+/// (`CGAL::orientation(p0,p1,p2,p3) == POSITIVE`); facet i of a cell is the one opposite
+/// its corner i.  Per-cell data of the later stages (frames, matchings, parameters) lives
+/// here too, so that local refinement can keep it consistent.
+class Tetrahedral_mesh
+{
+public:
+  typedef std::array<int, 4> Cell;
+  typedef Octahedral_group::Element Matching;
+
+  /// vertex positions
+  std::vector<Point_3> points;
+  /// cells, positively oriented
+  std::vector<Cell> cells;
+  /// `neighbors[c][i]`: the cell across facet i of c, or -1 on the boundary
+  std::vector<std::array<int, 4> > neighbors;
+  /// `facet_patches[c][i]`: the boundary patch of facet i of c (>= 0), -1 if interior
+  std::vector<std::array<int, 4> > facet_patches;
+  /// sharp feature edges as sorted vertex pairs (lower index first), sorted
+  std::vector<std::array<int, 2> > feature_edges;
+  /// feature corners (vertices), sorted
+  std::vector<int> feature_corners;
+
+  /// per-cell frame (columns U, V, W), filled by the frame-field stage
+  std::vector<Eigen::Matrix3d> frames;
+  /// per-cell matchings `R_{c, neighbors[c][i]}` (DESIGN.md §4); kept mutually inverse
+  /// by `set_matching()`
+  std::vector<std::array<Matching, 4> > matchings;
+
+  std::size_t number_of_vertices() const { return points.size(); }
+  std::size_t number_of_cells() const { return cells.size(); }
+
+  /// the vertices of facet i (local indices), ordered so that the facet normal points
+  /// out of the cell
+  static const std::array<int, 3>& facet_local_vertices(int i)
+  {
+    static const std::array<int, 3> f[4] = {{{1, 2, 3}}, {{0, 3, 2}}, {{0, 1, 3}}, {{0, 2, 1}}};
+    return f[i];
+  }
+  /// the vertices of facet i of cell c, outward oriented
+  std::array<int, 3> facet(int c, int i) const
+  {
+    const std::array<int, 3>& l = facet_local_vertices(i);
+    return {{cells[c][l[0]], cells[c][l[1]], cells[c][l[2]]}};
+  }
+  bool is_boundary_facet(int c, int i) const { return neighbors[c][i] < 0; }
+
+  /// the index j such that `neighbors[neighbors[c][i]][j] == c`
+  int mirror_index(int c, int i) const
+  {
+    const int n = neighbors[c][i];
+    CGAL_precondition(n >= 0);
+    for(int j = 0; j < 4; ++j)
+      if(neighbors[n][j] == c)
+        return j;
+    CGAL_assertion_msg(false, "inconsistent adjacency");
+    return -1;
+  }
+  /// the local index of vertex v in cell c, or -1
+  int local_index(int c, int v) const
+  {
+    for(int i = 0; i < 4; ++i)
+      if(cells[c][i] == v)
+        return i;
+    return -1;
+  }
+
+  /// sets `R_{c,n}` = g across facet i of c and `R_{n,c}` = g^-1 on the other side
+  void set_matching(int c, int i, Matching g)
+  {
+    matchings[c][i] = g;
+    const int n = neighbors[c][i];
+    if(n >= 0)
+      matchings[n][mirror_index(c, i)] = Octahedral_group::inverse(g);
+  }
+
+  /// whether {a,b} is a sharp feature edge
+  bool is_feature_edge(int a, int b) const
+  {
+    std::array<int, 2> e = {{std::min(a, b), std::max(a, b)}};
+    return std::binary_search(feature_edges.begin(), feature_edges.end(), e);
+  }
+  bool is_feature_corner(int v) const
+  {
+    return std::binary_search(feature_corners.begin(), feature_corners.end(), v);
+  }
+
+  /// axis-aligned bounding-box diagonal of the vertices
+  double bbox_diagonal() const;
+
+  /// recomputes `neighbors` from `cells`.  Throws `Error(INVALID_TOPOLOGY)` if a facet is
+  /// shared by more than two cells.  Returns the number of interior facets whose two cells
+  /// induce the same orientation (folded, overlapping cells); 0 for a valid mesh.
+  std::size_t build_adjacency();
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// What `check_tetrahedral_mesh()` found.
+struct Tetrahedral_mesh_check
+{
+  bool valid = true;
+  /// human-readable descriptions of the first problems found
+  std::vector<std::string> problems;
+  std::size_t inverted_cells = 0, degenerate_cells = 0, folded_facets = 0;
+  std::size_t non_manifold_boundary_edges = 0, non_manifold_vertices = 0;
+  std::size_t unused_vertices = 0;
+  std::size_t boundary_vertices = 0, boundary_edges = 0, boundary_facets = 0;
+  /// Euler characteristic V - E + F of the boundary surface
+  long euler_characteristic = 0;
+  /// connected components of cells (through facets)
+  std::size_t components = 0;
+  /// the non-manifold boundary edges and vertices found (at most 10000 each), so that a
+  /// caller can repair them
+  std::vector<std::array<int, 2> > non_manifold_edge_list;
+  std::vector<int> non_manifold_vertex_list;
+
+  /// one line: the first problem, and how many more
+  std::string summary() const;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// checks that `mesh` is a valid manifold tet mesh: indices in range, every cell
+/// positively oriented (exact predicate), every facet in at most two cells with opposite
+/// orientations, every vertex star connected, and the boundary a closed 2-manifold
+/// (each edge in two boundary facets, each vertex link one cycle).  `neighbors` must be
+/// up to date (see `Tetrahedral_mesh::build_adjacency()`).
+CGAL_HM_INLINE Tetrahedral_mesh_check check_tetrahedral_mesh(const Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// What `prepare_tetrahedral_mesh()` changed.
+struct Tetrahedral_mesh_preparation
+{
+  std::size_t merged_vertices = 0, removed_unused_vertices = 0, reoriented_cells = 0;
+  std::vector<std::string> warnings;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// turns raw arrays (`points`, `cells`) into a mesh the stages accept: rejects indices out
+/// of range, repeated vertices in a cell, non-finite coordinates, degenerate (zero-volume)
+/// and duplicate cells; merges vertices with identical coordinates, drops unused vertices,
+/// reorients negatively oriented cells (with a warning); builds the adjacency and checks
+/// the result with `check_tetrahedral_mesh()`; and, if the mesh has no feature edges,
+/// detects them on the boundary with `detect_boundary_features()` and `feature_angle_deg`.
+/// Throws `Error` with a one-line message on bad input.
+CGAL_HM_INLINE Tetrahedral_mesh_preparation
+prepare_tetrahedral_mesh(Tetrahedral_mesh& mesh, double feature_angle_deg = 60.);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// marks as feature edges the boundary edges whose dihedral angle deviates from flat by
+/// more than `angle_deg` (i.e. the angle between the two facet normals exceeds it),
+/// splits the boundary into patches bounded by them (`facet_patches`) and marks as
+/// corners the vertices with one or more than two incident feature edges.  The mesh
+/// adjacency must be built.
+CGAL_HM_INLINE void detect_boundary_features(Tetrahedral_mesh& mesh, double angle_deg);
+
+namespace internal {
+// Gives boundary facets without a patch (e.g. after cells were added to or removed from a
+// Mesh_3 complex) the patch of a neighbouring boundary facet, and keeps only the feature
+// edges and corners that lie on the boundary.  The adjacency must be built.
+CGAL_HM_INLINE void complete_boundary_annotations(Tetrahedral_mesh& m);
+} // namespace internal
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the boundary facets of `mesh` as an outward-oriented triangle surface (only the
+/// vertices it uses, numbered in order).  The adjacency must be built.
+CGAL_HM_INLINE Triangle_soup boundary_surface(const Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the smallest and largest dihedral angle of the cells, in degrees
+CGAL_HM_INLINE std::pair<double, double> dihedral_angle_range(const Tetrahedral_mesh& mesh);
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#if !defined(CGAL_HEXAHEDRAL_MESHING_SEPARATE_COMPILATION) || \
+    defined(CGAL_HEXAHEDRAL_MESHING_COMPILE_TETRAHEDRAL_MESH)
+#include <CGAL/Hexahedral_meshing/internal/Tetrahedral_mesh_impl.h>
+#endif
+
+#endif // CGAL_HEXAHEDRAL_MESHING_TETRAHEDRAL_MESH_H

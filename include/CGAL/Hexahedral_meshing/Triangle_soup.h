@@ -1,0 +1,38 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The input surface: indexed triangles, as read from a file.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_TRIANGLE_SOUP_H
+#define CGAL_HEXAHEDRAL_MESHING_TRIANGLE_SOUP_H
+
+#include <CGAL/Hexahedral_meshing/internal/kernel.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// An indexed triangle surface.  `check_surface()` tells whether it bounds a volume
+/// (closed, manifold, consistently oriented, not self-intersecting).
+struct Triangle_soup
+{
+  std::vector<Point_3> points;
+  std::vector<std::array<int, 3> > triangles;
+  /// where the surface came from (a file name), used in messages
+  std::string name;
+  /// what the reader or the checks changed (fan-triangulated polygons, merged vertices...)
+  std::vector<std::string> warnings;
+
+  std::size_t number_of_vertices() const { return points.size(); }
+  std::size_t number_of_triangles() const { return triangles.size(); }
+};
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#endif // CGAL_HEXAHEDRAL_MESHING_TRIANGLE_SOUP_H

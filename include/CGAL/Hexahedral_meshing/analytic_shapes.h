@@ -1,0 +1,168 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Closed test surfaces generated in code: cube, box with a square hole (genus 1),
+// cylinder, torus.  They are meshed like any input (Polyhedral_mesh_domain_with_features_3),
+// so the one Mesh_3 instantiation serves them too.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H
+#define CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H
+
+#include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+#include <CGAL/Hexahedral_meshing/Error_code.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+namespace internal {
+
+// The boundary of a set of unit voxels (x, y, z), scaled by `h`, outward oriented; two
+// triangles per boundary quad.  The set must not have voxels touching only along an edge
+// or at a vertex (the surface would not be a manifold).
+inline Triangle_soup voxel_surface(const std::vector<std::array<int, 3> >& voxels, double h, const std::string& name)
+{
+  std::map<std::array<int, 3>, int> filled, vid;
+  for(const auto& v : voxels) filled[v] = 1;
+  Triangle_soup s;
+  s.name = name;
+  auto vertex = [&](int x, int y, int z) {
+    std::array<int, 3> k = {{x, y, z}};
+    auto it = vid.find(k);
+    if(it != vid.end()) return it->second;
+    int i = int(s.points.size());
+    vid[k] = i;
+    s.points.emplace_back(h * x, h * y, h * z);
+    return i;
+  };
+  for(const auto& v : voxels)
+    for(int axis = 0; axis < 3; ++axis)
+      for(int side = 0; side < 2; ++side)
+      {
+        std::array<int, 3> n = v;
+        n[axis] += side ? 1 : -1;
+        if(filled.count(n)) continue;
+        // the quad of the face, counter-clockwise seen from outside
+        const int a = axis, b = (axis + 1) % 3, c = (axis + 2) % 3;
+        std::array<int, 3> q[4];
+        for(int k = 0; k < 4; ++k)
+        {
+          q[k] = v;
+          q[k][a] += side;
+        }
+        q[1][b] += 1;
+        q[2][b] += 1; q[2][c] += 1;
+        q[3][c] += 1;
+        int id[4];
+        for(int k = 0; k < 4; ++k) id[k] = vertex(q[k][0], q[k][1], q[k][2]);
+        // (b, c) is right-handed with a; the +a face is counter-clockwise as listed
+        if(side == 1)
+        {
+          s.triangles.push_back({{id[0], id[1], id[2]}});
+          s.triangles.push_back({{id[0], id[2], id[3]}});
+        }
+        else
+        {
+          s.triangles.push_back({{id[0], id[2], id[1]}});
+          s.triangles.push_back({{id[0], id[3], id[2]}});
+        }
+      }
+  return s;
+}
+
+} // namespace internal
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the surface of the cube [0, side]^3, each face split into n x n squares
+inline Triangle_soup make_cube_surface(double side = 1., int n = 1)
+{
+  std::vector<std::array<int, 3> > vox;
+  for(int x = 0; x < n; ++x)
+    for(int y = 0; y < n; ++y)
+      for(int z = 0; z < n; ++z) vox.push_back({{x, y, z}});
+  return internal::voxel_surface(vox, side / n, "cube");
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the surface of the box [0, 3a] x [0, 3a] x [0, a] with the square hole
+/// [a, 2a] x [a, 2a] through it along z: a genus-1 solid with 16 corners and 24 sharp edges
+inline Triangle_soup make_box_with_hole_surface(double a = 1.)
+{
+  std::vector<std::array<int, 3> > vox;
+  for(int x = 0; x < 3; ++x)
+    for(int y = 0; y < 3; ++y)
+      if(x != 1 || y != 1) vox.push_back({{x, y, 0}});
+  return internal::voxel_surface(vox, a, "box-with-hole");
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the surface of the cylinder of radius r and height h along z, based at z = 0: n
+/// segments around, the caps as fans
+inline Triangle_soup make_cylinder_surface(double r = 0.5, double h = 1., int n = 48)
+{
+  Triangle_soup s;
+  s.name = "cylinder";
+  for(int k = 0; k < 2; ++k)
+    for(int i = 0; i < n; ++i)
+    {
+      const double t = 2 * CGAL_PI * i / n;
+      s.points.emplace_back(r * std::cos(t), r * std::sin(t), k * h);
+    }
+  const int bottom = int(s.points.size());
+  s.points.emplace_back(0., 0., 0.);
+  const int top = int(s.points.size());
+  s.points.emplace_back(0., 0., h);
+  for(int i = 0; i < n; ++i)
+  {
+    const int j = (i + 1) % n;
+    s.triangles.push_back({{i, j, n + j}});
+    s.triangles.push_back({{i, n + j, n + i}});
+    s.triangles.push_back({{bottom, j, i}});
+    s.triangles.push_back({{top, n + i, n + j}});
+  }
+  return s;
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the surface of the torus with radii R (centre line, in the xy plane) and r (tube),
+/// nu x nv vertices
+inline Triangle_soup make_torus_surface(double R = 1., double r = 0.4, int nu = 64, int nv = 32)
+{
+  Triangle_soup s;
+  s.name = "torus";
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      const double u = 2 * CGAL_PI * i / nu, v = 2 * CGAL_PI * j / nv;
+      s.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  auto id = [nu, nv](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return s;
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus"), at its
+/// default size; throws `Error(UNKNOWN_FORMAT)` for another name
+inline Triangle_soup make_analytic_shape(const std::string& name)
+{
+  if(name == "cube") return make_cube_surface();
+  if(name == "box-with-hole") return make_box_with_hole_surface();
+  if(name == "cylinder") return make_cylinder_surface();
+  if(name == "torus") return make_torus_surface();
+  throw Error(UNKNOWN_FORMAT, "unknown analytic shape '" + name + "' (cube, box-with-hole, cylinder, torus)");
+}
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#endif // CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H

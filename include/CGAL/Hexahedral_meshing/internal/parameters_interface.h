@@ -1,0 +1,17 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The package's own named parameters: one line each, (tag type, name).
+// Included several times by <CGAL/Hexahedral_meshing/parameters.h>; no include guard.
+// CGAL's own parameters (verbose, random_seed, number_of_iterations, ...) are used as they are.
+
+// tetrahedralize()
+CGAL_HM_add_named_parameter(tet_size_t, tet_size)
+CGAL_HM_add_named_parameter(feature_angle_t, feature_angle)
+CGAL_HM_add_named_parameter(detect_features_t, detect_features)
+CGAL_HM_add_named_parameter(repair_surface_t, repair_surface)
+CGAL_HM_add_named_parameter(sliver_bound_t, sliver_bound)
+// later stages
+CGAL_HM_add_named_parameter(hex_size_t, hex_size)
+CGAL_HM_add_named_parameter(reference_surface_t, reference_surface)

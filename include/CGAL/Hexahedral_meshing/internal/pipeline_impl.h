@@ -1,0 +1,127 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Implementation of <CGAL/Hexahedral_meshing/pipeline.h>.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_PIPELINE_IMPL_H
+#define CGAL_HEXAHEDRAL_MESHING_INTERNAL_PIPELINE_IMPL_H
+
+#include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+#include <CGAL/Hexahedral_meshing/IO/tet_io.h>
+#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+
+#include <CGAL/Real_timer.h>
+#include <CGAL/assertions.h>
+#include <CGAL/exceptions.h>
+
+#include <new>
+#include <sstream>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+namespace internal {
+
+inline std::string fixed(double x, int digits)
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
+{
+  Pipeline_result r;
+  Report& rep = r.report;
+  rep.input = input;
+  rep.stop_after = stage_name(o.stop_after);
+  auto finish_stage = [&](Stage s, double seconds, const std::string& summary) {
+    rep.stages.emplace_back(stage_name(s), seconds);
+    r.completed = int(s);
+    if(o.progress) o.progress(stage_name(s), seconds, summary);
+  };
+  try
+  {
+    if(!(o.hex_size > 0) || !(o.hex_size <= 1))
+      throw Error(INVALID_ARGUMENT, "hex size must be in (0, 1] (relative to the bounding-box diagonal)");
+    if(o.threads < 1)
+      throw Error(INVALID_ARGUMENT, "the number of threads must be at least 1");
+
+    // ---- tets
+    CGAL::Real_timer timer;
+    timer.start();
+    const bool analytic = input.compare(0, 6, "shape:") == 0;
+    if(analytic || IO::is_surface_file(input))
+    {
+      Triangle_soup soup = analytic ? make_analytic_shape(input.substr(6)) : IO::read_surface(input);
+      rep.warnings.insert(rep.warnings.end(), soup.warnings.begin(), soup.warnings.end());
+      Tetrahedralization_info info;
+      r.tets = tetrahedralize(soup, o.tetrahedralization, &info);
+      rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
+      r.surface = info.meshed_surface;
+      rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
+      rep.details.emplace_back("surface_euler_characteristic", double(info.surface.euler_characteristic));
+      rep.details.emplace_back("mesh_3_seconds", info.seconds_mesh_3);
+      rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
+    }
+    else if(IO::is_volume_mesh_file(input))
+    {
+      r.tets = IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings);
+      r.surface = boundary_surface(r.tets);
+    }
+    else
+      throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
+    const double t_tets = timer.time();
+    rep.tets = long(r.tets.number_of_cells());
+    rep.tet_vertices = long(r.tets.number_of_vertices());
+    const std::pair<double, double> dihedral = dihedral_angle_range(r.tets);
+    std::size_t patches = 0;
+    for(const auto& f : r.tets.facet_patches) for(int p : f) patches = (std::max)(patches, std::size_t(p + 1));
+    rep.details.emplace_back("tet_feature_edges", double(r.tets.feature_edges.size()));
+    rep.details.emplace_back("tet_feature_corners", double(r.tets.feature_corners.size()));
+    rep.details.emplace_back("tet_boundary_patches", double(patches));
+    rep.details.emplace_back("tet_dihedral_min_deg", dihedral.first);
+    rep.details.emplace_back("tet_dihedral_max_deg", dihedral.second);
+    finish_stage(STAGE_TETS, t_tets,
+                 std::to_string(r.tets.number_of_cells()) + " tets, " + std::to_string(r.tets.number_of_vertices()) +
+                   " vertices, " + std::to_string(r.tets.feature_edges.size()) + " feature edges, " +
+                   std::to_string(r.tets.feature_corners.size()) + " corners, dihedral angles " +
+                   internal::fixed(dihedral.first, 1) + "-" + internal::fixed(dihedral.second, 1) + " deg");
+    if(o.stop_after == STAGE_TETS) return r;
+
+    // ---- the later stages are built by the next issues; say so rather than fake them
+    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_FIELD) + "' is not implemented yet");
+  }
+  catch(const Error& e)
+  {
+    r.code = e.code();
+    rep.errors.push_back(e.what());
+  }
+  catch(const std::bad_alloc&)
+  {
+    r.code = INPUT_TOO_LARGE;
+    rep.errors.push_back(input + ": out of memory (the input is too large for this machine)");
+  }
+  catch(const CGAL::Failure_exception& e)
+  {
+    // a CGAL precondition or assertion: a bug, or an input the checks let through
+    r.code = r.completed < 0 ? MESHING_FAILED : EXTRACTION_FAILED;
+    rep.errors.push_back(std::string("internal error (CGAL check failed): ") + e.message() + " in " + e.expression());
+  }
+  catch(const std::exception& e)
+  {
+    r.code = MESHING_FAILED;
+    rep.errors.push_back(std::string("internal error: ") + e.what());
+  }
+  return r;
+}
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#endif // CGAL_HEXAHEDRAL_MESHING_INTERNAL_PIPELINE_IMPL_H

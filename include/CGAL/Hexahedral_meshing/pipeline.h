@@ -1,0 +1,98 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The whole pipeline on fixed types, as the `hexmesh` tool runs it: read, tetrahedralize,
+// frame field, singularities, correction, map, hexes.  Stages that do not exist yet say
+// so (Error_code NOT_IMPLEMENTED); nothing fakes a result.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_PIPELINE_H
+#define CGAL_HEXAHEDRAL_MESHING_PIPELINE_H
+
+#include <CGAL/Hexahedral_meshing/internal/config.h>
+#include <CGAL/Hexahedral_meshing/Hex_mesh.h>
+#include <CGAL/Hexahedral_meshing/Report.h>
+#include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
+#include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+#include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+
+#include <functional>
+#include <string>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// The stages, in order.
+enum Stage
+{
+  STAGE_TETS = 0,       ///< tetrahedral mesh (Mesh_3, or read from a file)
+  STAGE_FIELD,          ///< frame field
+  STAGE_SINGULARITIES,  ///< matchings and singularity graph
+  STAGE_CORRECTION,     ///< zigzag removal, compound split, re-smoothing
+  STAGE_MAP,            ///< integer-grid map
+  STAGE_HEXES,          ///< hex extraction, post-processing, quality
+  NUMBER_OF_STAGES
+};
+
+/// the name of a stage as the command line spells it (`--stop-after NAME`)
+inline const char* stage_name(Stage s)
+{
+  switch(s)
+  {
+  case STAGE_TETS: return "tets";
+  case STAGE_FIELD: return "field";
+  case STAGE_SINGULARITIES: return "singularities";
+  case STAGE_CORRECTION: return "correction";
+  case STAGE_MAP: return "map";
+  case STAGE_HEXES: return "hexes";
+  default: return "?";
+  }
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Options of `run_pipeline()`.
+struct Pipeline_options
+{
+  Tetrahedralization_options tetrahedralization;
+  /// target hex edge length, relative to the bounding-box diagonal
+  double hex_size = 0.05;
+  /// last stage to run
+  Stage stop_after = STAGE_HEXES;
+  /// worker threads for the parallel loops (1 = sequential; results do not depend on it)
+  int threads = 1;
+  /// called after every stage with its name, its wall-clock seconds and a one-line summary
+  std::function<void(const std::string& stage, double seconds, const std::string& summary)> progress;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Everything a run produced.  `code` is `SUCCESS` when every requested stage ran; for
+/// `stop_after == STAGE_HEXES` that means a valid hex mesh (`report.valid`).
+struct Pipeline_result
+{
+  Error_code code = SUCCESS;
+  Report report;
+  /// the surface the tet mesh bounds (input or repaired; the tet boundary for tet input)
+  Triangle_soup surface;
+  Tetrahedral_mesh tets;
+  Hex_mesh hexes;
+  /// the last stage that completed, -1 if none
+  int completed = -1;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// runs the pipeline on a file: a surface (.off, .obj, .stl, .ply) is tetrahedralized, a tet
+/// mesh (.mesh, .vtk) is read and prepared; `shape:NAME` meshes the analytic shape NAME
+/// (`make_analytic_shape()`).  Never throws for bad input or a failing stage:
+/// `code` and `report.errors` tell (input problems have `is_input_error(code)`).
+CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input_file, const Pipeline_options& options);
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#if !defined(CGAL_HEXAHEDRAL_MESHING_SEPARATE_COMPILATION) || \
+    defined(CGAL_HEXAHEDRAL_MESHING_COMPILE_PIPELINE)
+#include <CGAL/Hexahedral_meshing/internal/pipeline_impl.h>
+#endif
+
+#endif // CGAL_HEXAHEDRAL_MESHING_PIPELINE_H

@@ -1,0 +1,10 @@
+// The light part of the package, compiled once: the compact mesh, the readers and
+// writers, and the pipeline driver.
+#define CGAL_HEXAHEDRAL_MESHING_COMPILE_TETRAHEDRAL_MESH
+#define CGAL_HEXAHEDRAL_MESHING_COMPILE_IO
+#define CGAL_HEXAHEDRAL_MESHING_COMPILE_PIPELINE
+#include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
+#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+#include <CGAL/Hexahedral_meshing/IO/tet_io.h>
+#include <CGAL/Hexahedral_meshing/IO/hex_io.h>
+#include <CGAL/Hexahedral_meshing/pipeline.h>

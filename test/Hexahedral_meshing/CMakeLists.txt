@@ -1,0 +1,26 @@
+# Tests of the package (built from the top-level CMakeLists.txt with BUILD_TESTING=ON).
+# Few, fat executables: each CGAL translation unit costs 20-45 s to compile.
+set(HM_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(test_foundation test_foundation.cpp)
+target_link_libraries(test_foundation PRIVATE CGAL_Hexahedral_meshing)
+add_test(NAME foundation COMMAND test_foundation WORKING_DIRECTORY ${HM_TEST_DIR})
+
+add_executable(test_tetrahedralize test_tetrahedralize.cpp)
+target_link_libraries(test_tetrahedralize PRIVATE CGAL_Hexahedral_meshing)
+target_compile_definitions(test_tetrahedralize PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_test(NAME tetrahedralize COMMAND test_tetrahedralize WORKING_DIRECTORY ${HM_TEST_DIR})
+
+# The Python tests need Debian's python3 (python3-vtk9 is installed for it, not for a
+# python3 that may come first in PATH).
+find_program(HM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HM_DEBIAN_PYTHON)
+  find_program(HM_DEBIAN_PYTHON python3)
+endif()
+add_test(NAME command_line
+         COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
+                 $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data
+         WORKING_DIRECTORY ${HM_TEST_DIR})
+add_test(NAME verdict
+         COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality>
+         WORKING_DIRECTORY ${HM_TEST_DIR})

@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""Tests of the `hexmesh` command line.
+
+Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR
+
+- every file of BAD_INPUT_DIR (and a missing file) is refused with exit code 2, a one-line
+  message on stderr, and no output file;
+- option errors exit with 2, --help with 0;
+- a run that stops after a stage exits 0 and writes the tet mesh and a report with every
+  documented field; a run asking for a stage that does not exist yet exits 3 and says so
+  in the report; a tet mesh written by hexmesh is accepted as input;
+- the self-intersecting elk is refused without --repair (the message names --repair) and
+  meshed with it.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+REPORT_KEYS = ["input", "tets", "tet_vertices", "stages", "singularities_before", "singularities_after",
+               "correction", "map", "hexes", "hex_vertices", "quality", "valid", "errors"]
+
+failures = 0
+
+
+def check(cond, what):
+    global failures
+    if not cond:
+        failures += 1
+        print("FAILED:", what)
+
+
+def run(hexmesh, args, cwd):
+    return subprocess.run([hexmesh] + args, capture_output=True, text=True, cwd=cwd, timeout=600)
+
+
+def main():
+    hexmesh, bad_dir, data_dir = (os.path.abspath(a) for a in sys.argv[1:4])
+    work = tempfile.mkdtemp(prefix="hexmesh_cli_")
+    try:
+        # --- bad input: exit 2, one line naming the problem, nothing written
+        bad_files = sorted(os.listdir(bad_dir))
+        bad_files = [f for f in bad_files if f != "README.md"]
+        check(len(bad_files) >= 30, "at least 30 bad inputs (found %d)" % len(bad_files))
+        cases = [os.path.join(bad_dir, f) for f in bad_files] + [os.path.join(work, "missing.off")]
+        for path in cases:
+            out_dir = os.path.join(work, "bad_out")
+            os.makedirs(out_dir, exist_ok=True)
+            r = run(hexmesh, [path, "-o", os.path.join(out_dir, "x"), "--stop-after", "tets", "--quiet"], work)
+            lines = [l for l in r.stderr.splitlines() if l.strip()]
+            name = os.path.basename(path)
+            check(r.returncode == 2, "%s: exit code %d (expected 2); stderr: %s" % (name, r.returncode, r.stderr.strip()))
+            check(len(lines) == 1, "%s: expected one line on stderr, got %d" % (name, len(lines)))
+            check(len(lines) == 1 and len(lines[0]) > len("hexmesh: ") + 10, "%s: message too short" % name)
+            check(os.listdir(out_dir) == [], "%s: files written: %s" % (name, os.listdir(out_dir)))
+            print("%-32s exit %d  %s" % (name, r.returncode, lines[0] if lines else ""))
+            shutil.rmtree(out_dir)
+
+        # --- options
+        r = run(hexmesh, ["--help"], work)
+        check(r.returncode == 0 and "Usage" in r.stdout and "--stop-after" in r.stdout, "--help")
+        for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
+                     ["--hex-size", "-1"], ["--feature-angle", "400"], ["--stop-after", "never"],
+                     ["--threads", "0"], ["a.off", "b.off"]):
+            r = run(hexmesh, args, work)
+            check(r.returncode == 2 and r.stderr.strip(), "options %s: exit %d" % (args, r.returncode))
+            check(not os.listdir(work), "options %s wrote files" % args)
+
+        # --- a run that stops after the tets
+        prefix = os.path.join(work, "out", "cube")
+        r = run(hexmesh, ["shape:cube", "-o", prefix, "--stop-after", "tets", "--tet-size", "0.1"], work)
+        check(r.returncode == 0, "shape:cube --stop-after tets: exit %d: %s" % (r.returncode, r.stderr))
+        check("tets" in r.stdout and " s " in r.stdout, "a progress line with the stage time")
+        check(os.path.exists(prefix + ".tets.mesh"), "tets.mesh written")
+        check(not os.path.exists(prefix + ".hex.mesh"), "no hex mesh faked")
+        with open(prefix + ".report.json") as f:
+            rep = json.load(f)
+        for k in REPORT_KEYS:
+            check(k in rep, "report key %s" % k)
+        check(rep["tets"] and rep["tets"] > 100, "tets counted")
+        check(rep["stages"][0]["name"] == "tets" and rep["stages"][0]["seconds"] >= 0, "stage time")
+        check(rep["valid"] is False and rep["errors"] == [], "stopped run: no hex mesh, no error")
+        check(rep["hexes"] is None and rep["quality"] is None, "null fields for stages not run")
+        # the tet mesh is accepted as input and gives the same mesh
+        r2 = run(hexmesh, [prefix + ".tets.mesh", "-o", prefix + "_again", "--stop-after", "tets", "--quiet"], work)
+        check(r2.returncode == 0, "tet mesh as input: exit %d: %s" % (r2.returncode, r2.stderr))
+        with open(prefix + "_again.report.json") as f:
+            rep2 = json.load(f)
+        check(rep2["tets"] == rep["tets"] and rep2["tet_vertices"] == rep["tet_vertices"], "same tet mesh read back")
+        check(rep2["details"]["tet_feature_corners"] == 8, "cube corners found again on the tet boundary")
+
+        # --- the full pipeline: stages not written yet say so, exit 3, report written
+        r = run(hexmesh, ["shape:cube", "-o", prefix + "_full", "--tet-size", "0.1", "--quiet"], work)
+        check(r.returncode == 3, "full pipeline: exit %d (3 expected while stages are missing)" % r.returncode)
+        with open(prefix + "_full.report.json") as f:
+            rep = json.load(f)
+        check(rep["valid"] is False and any("not implemented" in e for e in rep["errors"]), "reason in report")
+        check(not os.path.exists(prefix + "_full.hex.mesh"), "no hex mesh faked")
+
+        # --- dirty input: elk refused, then repaired
+        elk = os.path.join(data_dir, "elk.off")
+        r = run(hexmesh, [elk, "-o", os.path.join(work, "elk"), "--stop-after", "tets", "--quiet"], work)
+        check(r.returncode == 2 and "--repair" in r.stderr, "elk without --repair: exit %d: %s" % (r.returncode, r.stderr))
+        check(not os.path.exists(os.path.join(work, "elk.report.json")), "nothing written for refused input")
+        r = run(hexmesh, [elk, "--repair", "-o", os.path.join(work, "elk"), "--stop-after", "tets", "--quiet"], work)
+        check(r.returncode == 0, "elk --repair: exit %d: %s" % (r.returncode, r.stderr))
+        with open(os.path.join(work, "elk.report.json")) as f:
+            rep = json.load(f)
+        check(rep["tets"] > 1000 and any("repair" in w for w in rep["warnings"]), "elk repaired and meshed")
+        check(rep["details"]["surface_euler_characteristic"] == 0, "elk keeps its handle (genus 1)")
+    finally:
+        shutil.rmtree(work)
+    print("command line: %d failures" % failures)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

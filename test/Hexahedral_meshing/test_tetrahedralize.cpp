@@ -1,0 +1,169 @@
+// Tests of the tetrahedralization stage (Mesh_3 with features) on the analytic shapes and
+// the bundled models: valid manifold meshes with the right topology, features kept,
+// determinism, dirty input refused or repaired.
+
+#include "test_support.h"
+
+#include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include <CGAL/Hexahedral_meshing/surface_repair.h>
+#include <CGAL/Hexahedral_meshing/hex_quality.h>
+#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+
+#include <Eigen/Geometry>
+
+#include <set>
+
+namespace HM = CGAL::Hexahedral_meshing;
+typedef HM::Point_3 Point_3;
+
+static const std::string data_dir = HM_DATA_DIR;
+
+struct Expected
+{
+  long euler;
+  int corners; // -1: do not check
+  bool features;
+};
+
+static HM::Tetrahedral_mesh check_meshing(const HM::Triangle_soup& surface, double size, const Expected& e,
+                                          HM::Tetrahedralization_options o = HM::Tetrahedralization_options())
+{
+  o.tet_size = size;
+  HM::Tetrahedralization_info info;
+  HM::Tetrahedral_mesh m = HM::tetrahedralize(surface, o, &info);
+  const std::string name = surface.name;
+  HM::Tetrahedral_mesh_check c = HM::check_tetrahedral_mesh(m);
+  hm_test::report(c.valid, "valid tet mesh", __FILE__, __LINE__, name + ": " + c.summary());
+  hm_test::report(c.euler_characteristic == e.euler, "boundary Euler characteristic", __FILE__, __LINE__,
+                  name + ": " + hm_test::values(c.euler_characteristic, e.euler));
+  HM_CHECK_EQ(c.components, std::size_t(1));
+  HM_CHECK_EQ(info.surface.euler_characteristic, e.euler);
+  // every cell positively oriented (exact predicate), every facet of the boundary in one cell
+  std::size_t negative = 0;
+  for(const auto& t : m.cells)
+    if(CGAL::orientation(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) != CGAL::POSITIVE) ++negative;
+  HM_CHECK_EQ(negative, std::size_t(0));
+  // every boundary facet has a patch, features lie on the boundary
+  std::size_t unlabelled = 0;
+  for(std::size_t c2 = 0; c2 < m.cells.size(); ++c2)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c2][i] < 0 && m.facet_patches[c2][i] < 0) ++unlabelled;
+  HM_CHECK_EQ(unlabelled, std::size_t(0));
+  hm_test::report(e.features == !m.feature_edges.empty(), "feature edges as expected", __FILE__, __LINE__,
+                  name + ": " + std::to_string(m.feature_edges.size()));
+  if(e.corners >= 0)
+    hm_test::report(int(m.feature_corners.size()) == e.corners, "corners", __FILE__, __LINE__,
+                    name + ": " + hm_test::values(m.feature_corners.size(), e.corners));
+  // the boundary vertices lie on the surface (within the Mesh_3 facet distance)
+  HM::Triangle_soup b = HM::boundary_surface(m);
+  const double diag = m.bbox_diagonal();
+  const double d = HM::hausdorff_distance(b, info.meshed_surface, diag / 100);
+  hm_test::report(d <= 0.2 * size * diag, "boundary close to the surface", __FILE__, __LINE__,
+                  name + ": " + hm_test::values(d / diag, 0.2 * size));
+  std::cout << name << ": " << m.cells.size() << " tets, " << m.feature_edges.size() << " feature edges, "
+            << m.feature_corners.size() << " corners, chi " << c.euler_characteristic << ", Hausdorff "
+            << d / diag << " x diag, Mesh_3 " << info.seconds_mesh_3 << " s" << std::endl;
+  return m;
+}
+
+static void test_analytic_shapes()
+{
+  // the generated surfaces themselves
+  const struct { const char* name; long chi; } shapes[] = {{"cube", 2}, {"box-with-hole", 0}, {"cylinder", 2}, {"torus", 0}};
+  for(const auto& s : shapes)
+  {
+    HM::Triangle_soup soup = HM::make_analytic_shape(s.name);
+    HM::Surface_check c = HM::check_surface(soup);
+    hm_test::report(c.ok(), "analytic surface valid", __FILE__, __LINE__, std::string(s.name) + ": " + c.problem);
+    HM_CHECK_EQ(c.euler_characteristic, s.chi);
+    HM_CHECK(soup.warnings.empty()); // generated outward and consistent
+  }
+  HM_CHECK_THROWS(HM::make_analytic_shape("sphere"), HM::UNKNOWN_FORMAT);
+
+  // cube: 12 sharp edges meeting at 8 corners, 6 patches
+  HM::Tetrahedral_mesh cube = check_meshing(HM::make_cube_surface(), 0.1, {2, 8, true});
+  std::set<int> patches;
+  for(const auto& f : cube.facet_patches) for(int p : f) if(p >= 0) patches.insert(p);
+  HM_CHECK_EQ(patches.size(), std::size_t(6));
+  // the corners are the cube's corners, the feature edges lie on its edges
+  for(int v : cube.feature_corners)
+  {
+    const Point_3& p = cube.points[v];
+    HM_CHECK((p.x() == 0 || p.x() == 1) && (p.y() == 0 || p.y() == 1) && (p.z() == 0 || p.z() == 1));
+  }
+  for(const auto& e : cube.feature_edges)
+  {
+    int on_planes = 0;
+    const Point_3 &p = cube.points[e[0]], &q = cube.points[e[1]];
+    for(int k = 0; k < 3; ++k)
+      on_planes += (std::abs(p[k]) < 1e-12 || std::abs(p[k] - 1) < 1e-12) &&
+                   (std::abs(q[k] - p[k]) < 1e-12);
+    HM_CHECK_EQ(on_planes, 2);
+  }
+  // a rotated cube keeps its features
+  {
+    HM::Triangle_soup r = HM::make_cube_surface();
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    for(Point_3& p : r.points)
+    {
+      Eigen::Vector3d x = R * Eigen::Vector3d(p.x(), p.y(), p.z());
+      p = Point_3(x[0], x[1], x[2]);
+    }
+    r.name = "rotated cube";
+    check_meshing(r, 0.1, {2, 8, true});
+  }
+  check_meshing(HM::make_box_with_hole_surface(), 0.05, {0, 16, true});
+  // cylinder: two circular sharp curves, no corner where three curves meet
+  HM::Tetrahedral_mesh cyl = check_meshing(HM::make_cylinder_surface(), 0.06, {2, -1, true});
+  {
+    std::set<int> p;
+    for(const auto& f : cyl.facet_patches) for(int x : f) if(x >= 0) p.insert(x);
+    HM_CHECK_EQ(p.size(), std::size_t(3)); // side, bottom, top
+    for(const auto& e : cyl.feature_edges)
+    {
+      const Point_3 &a = cyl.points[e[0]], &b = cyl.points[e[1]];
+      HM_CHECK(std::abs(a.z() - b.z()) < 1e-12 && (std::abs(a.z()) < 1e-12 || std::abs(a.z() - 1) < 1e-12)); // on a rim
+    }
+  }
+  check_meshing(HM::make_torus_surface(), 0.05, {0, 0, false});
+
+  // finer size: more cells, roughly the cube of the size ratio
+  HM::Tetrahedral_mesh fine = check_meshing(HM::make_cube_surface(), 0.05, {2, 8, true});
+  HM_CHECK(fine.cells.size() > 4 * cube.cells.size());
+
+  // named parameters
+  HM::Tetrahedral_mesh np = HM::tetrahedralize(HM::make_cube_surface(), HM::parameters::tet_size(0.1).random_seed(0u));
+  HM_CHECK(np.cells == cube.cells);
+  HM_CHECK_THROWS(HM::tetrahedralize(HM::make_cube_surface(), HM::parameters::tet_size(0.)), HM::INVALID_ARGUMENT);
+  HM_CHECK_THROWS(HM::tetrahedralize(HM::make_cube_surface(), HM::parameters::feature_angle(200.)), HM::INVALID_ARGUMENT);
+}
+
+static void test_models()
+{
+  const HM::Triangle_soup sphere = HM::IO::read_surface(data_dir + "/sphere.off");
+  check_meshing(sphere, 0.05, {2, 0, false});
+
+  const HM::Triangle_soup fandisk = HM::IO::read_surface(data_dir + "/fandisk.off");
+  HM::Tetrahedral_mesh f1 = check_meshing(fandisk, 0.03, {2, -1, true});
+  HM_CHECK(f1.feature_corners.size() >= 8);
+  // determinism: the same input and options give the same mesh
+  HM::Tetrahedral_mesh f2 = HM::tetrahedralize(fandisk, HM::parameters::tet_size(0.03));
+  HM_CHECK(f1.points == f2.points);
+  HM_CHECK(f1.cells == f2.cells);
+  HM_CHECK(f1.feature_edges == f2.feature_edges);
+
+  // elk: self-intersecting, refused unless repaired
+  const HM::Triangle_soup elk = HM::IO::read_surface(data_dir + "/elk.off");
+  HM_CHECK_THROWS(HM::tetrahedralize(elk), HM::SELF_INTERSECTING);
+  HM::Tetrahedralization_options o;
+  o.repair_surface = true;
+  check_meshing(elk, 0.03, {0, -1, true}, o);
+}
+
+int main()
+{
+  test_analytic_shapes();
+  test_models();
+  return hm_test::finish("test_tetrahedralize");
+}
