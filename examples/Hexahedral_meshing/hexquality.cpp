@@ -1,10 +1,11 @@
 // hexquality: validity and quality of any hex mesh (.mesh or .vtk), as JSON on stdout.
 //
-//   hexquality MESH [--reference SURFACE] [--per-hex]
+//   hexquality MESH [--reference SURFACE] [--per-hex] [--output OUT.vtk|OUT.mesh]
 //
 // The figures are those of the `hexmesh` report (scaled Jacobian as Verdict defines it,
 // dihedral angles, edge ratio, Hausdorff distance to SURFACE, regular interior vertices);
-// --per-hex adds the scaled Jacobian of every hex.  Exit 0 if the mesh is valid, 3 if not,
+// --per-hex adds the scaled Jacobian of every hex; --output writes the mesh again (VTK:
+// with the scaled Jacobian as cell data, for ParaView).  Exit 0 if the mesh is valid, 3 if not,
 // 2 on bad input.
 
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
@@ -19,18 +20,19 @@ namespace HM = CGAL::Hexahedral_meshing;
 
 int main(int argc, char** argv)
 {
-  std::string mesh_file, reference_file;
+  std::string mesh_file, reference_file, output_file;
   bool per_hex = false;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "-h" || a == "--help")
     {
-      std::cout << "Usage: hexquality MESH [--reference SURFACE] [--per-hex]\n";
+      std::cout << "Usage: hexquality MESH [--reference SURFACE] [--per-hex] [--output OUT.vtk|OUT.mesh]\n";
       return 0;
     }
     if(a == "--per-hex") per_hex = true;
     else if(a == "--reference" && i + 1 < argc) reference_file = argv[++i];
+    else if(a == "--output" && i + 1 < argc) output_file = argv[++i];
     else if(!a.empty() && a[0] != '-' && mesh_file.empty()) mesh_file = a;
     else
     {
@@ -72,6 +74,8 @@ int main(int argc, char** argv)
         s += (i ? ", " : "") + R::number(q.scaled_jacobians[i]);
       s += "]";
     }
+    if(!output_file.empty())
+      HM::IO::write_hex_mesh(output_file, mesh, {{"scaled_jacobian", q.scaled_jacobians}});
     std::cout << s << "\n}\n";
     return check.valid ? 0 : 3;
   }

@@ -122,7 +122,8 @@ def main():
         fname = "verdict_%s.vtk" % name
         write(grid, fname, binary, v42)
         ref = vtk_scaled_jacobians(grid)
-        out = subprocess.run([hexquality, fname, "--per-hex"], capture_output=True, text=True)
+        ours_file = "verdict_%s_ours.vtk" % name
+        out = subprocess.run([hexquality, fname, "--per-hex", "--output", ours_file], capture_output=True, text=True)
         if out.returncode not in (0, 3):
             print("%s: hexquality failed (%d): %s" % (name, out.returncode, out.stderr))
             failures += 1
@@ -142,6 +143,27 @@ def main():
         vtk_inverted = sum(1 for v in ref if v <= 0 or v >= VERDICT_MAX)
         if report["inverted_hexes"] != vtk_inverted:
             print("%s: %d inverted hexes, VTK's signs say %d" % (name, report["inverted_hexes"], vtk_inverted))
+            failures += 1
+        # VTK reads the package's own VTK output back: same cells, same points, same values
+        # (against what VTK reads from its own file: its ASCII writer rounds coordinates)
+        def read(f):
+            reader = vtk.vtkUnstructuredGridReader()
+            reader.SetFileName(f)
+            reader.Update()
+            return reader.GetOutput()
+        back, grid = read(ours_file), read(fname)
+        same = back.GetNumberOfCells() == grid.GetNumberOfCells()
+        for c in range(back.GetNumberOfCells() if same else 0):
+            if back.GetCellType(c) != vtk.VTK_HEXAHEDRON:
+                same = False
+                break
+            a, b = back.GetCell(c).GetPoints(), grid.GetCell(c).GetPoints()
+            for k in range(8):
+                if a.GetPoint(k) != b.GetPoint(k):
+                    same = False
+        sj = back.GetCellData().GetArray("scaled_jacobian")
+        if not same or sj is None or abs(sj.GetValue(0) - ref[0]) > TOL:
+            print("%s: VTK does not read the package's output back identically" % name)
             failures += 1
         negatives = sum(1 for v in ref if v < 0)
         negatives_seen += negatives
