@@ -13,7 +13,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -37,23 +39,19 @@ struct Run
 {
   std::string model;
   double size;
-  bool ok = false;
-  long tets = 0;
-  double seconds[HM::NUMBER_OF_STAGES] = {};
-  int stages_done = 0;
-  double mesh3 = 0, optimisation = 0;
+  std::string report; // the run's JSON report
   long peak_kb = 0;
-  std::string error;
+  bool crashed = false;
 };
 
-// runs one configuration in a child process; the child sends back one line of numbers
+// runs one configuration in a child process, which sends back its JSON report
 Run run_one(const std::string& input, const std::string& model, double size, bool repair, HM::Stage stop)
 {
   Run r;
   r.model = model;
   r.size = size;
   int fd[2];
-  if(pipe(fd) != 0) { r.error = "pipe failed"; return r; }
+  if(pipe(fd) != 0) { r.crashed = true; return r; }
   pid_t pid = fork();
   if(pid == 0)
   {
@@ -62,44 +60,54 @@ Run run_one(const std::string& input, const std::string& model, double size, boo
     o.tetrahedralization.tet_size = size;
     o.tetrahedralization.repair_surface = repair;
     o.stop_after = stop;
-    HM::Pipeline_result res = HM::run_pipeline(input, o);
-    std::ostringstream s;
-    s.precision(6);
-    s << (res.completed >= 0 ? res.report.tets.value_or(0) : 0) << " " << res.report.stages.size();
-    for(const auto& st : res.report.stages) s << " " << st.second;
-    double m3 = 0, opt = 0;
-    for(const auto& d : res.report.details)
+    const std::string msg = HM::run_pipeline(input, o).report.to_json();
+    std::size_t off = 0;
+    while(off < msg.size())
     {
-      if(d.first == "mesh_3_seconds") m3 = d.second;
-      if(d.first == "mesh_3_optimisation_seconds") opt = d.second;
+      ssize_t w = write(fd[1], msg.data() + off, msg.size() - off);
+      if(w <= 0) _exit(2);
+      off += std::size_t(w);
     }
-    s << " " << m3 << " " << opt << "\n";
-    s << (res.report.errors.empty() ? std::string("-") : res.report.errors.front()) << "\n";
-    const std::string msg = s.str();
-    if(write(fd[1], msg.data(), msg.size()) < 0) _exit(2);
     close(fd[1]);
     _exit(0);
   }
   close(fd[1]);
-  std::string msg;
   char buf[4096];
   ssize_t n;
-  while((n = read(fd[0], buf, sizeof(buf))) > 0) msg.append(buf, std::size_t(n));
+  while((n = read(fd[0], buf, sizeof(buf))) > 0) r.report.append(buf, std::size_t(n));
   close(fd[0]);
   int status = 0;
   struct rusage ru;
   wait4(pid, &status, 0, &ru);
   r.peak_kb = ru.ru_maxrss;
-  std::istringstream in(msg);
-  std::size_t ns = 0;
-  if(!(in >> r.tets >> ns)) { r.error = "the run crashed"; return r; }
-  for(std::size_t i = 0; i < ns && i < std::size_t(HM::NUMBER_OF_STAGES); ++i) in >> r.seconds[i];
-  r.stages_done = int(ns);
-  in >> r.mesh3 >> r.optimisation;
-  in.ignore();
-  std::getline(in, r.error);
-  r.ok = (r.error == "-");
+  r.crashed = !WIFEXITED(status) || WEXITSTATUS(status) != 0 || r.report.empty();
   return r;
+}
+
+// the number after "key": in a JSON text (NaN if absent or null)
+double json_number(const std::string& json, const std::string& key, std::size_t from = 0)
+{
+  const std::string k = "\"" + key + "\": ";
+  std::size_t p = json.find(k, from);
+  if(p == std::string::npos) return std::nan("");
+  const char* b = json.c_str() + p + k.size();
+  char* e = nullptr;
+  const double x = std::strtod(b, &e);
+  return e == b ? std::nan("") : x;
+}
+
+double stage_seconds(const std::string& json, const std::string& stage)
+{
+  const std::size_t p = json.find("{\"name\": \"" + stage + "\"");
+  return p == std::string::npos ? std::nan("") : json_number(json, "seconds", p);
+}
+
+std::string first_error(const std::string& json)
+{
+  const std::size_t p = json.find("\"errors\": [\"");
+  if(p == std::string::npos) return "ok";
+  const std::size_t b = p + 12, e = json.find('"', b);
+  return json.substr(b, e - b);
 }
 
 } // namespace
@@ -138,22 +146,32 @@ int main(int argc, char** argv)
     }
   }
   std::printf("%-14s %7s %9s", "model", "tet_size", "tets");
-  for(int k = 0; k <= int(stop); ++k) std::printf(" %13s", (std::string(HM::stage_name(HM::Stage(k))) + "_s").c_str());
-  std::printf(" %9s %9s %9s  %s\n", "mesh3_s", "optim_s", "peak_MB", "status");
+  for(int k = 0; k <= int(stop); ++k) std::printf(" %8s", (std::string(HM::stage_name(HM::Stage(k))).substr(0, 6) + "_s").c_str());
+  std::printf(" %8s", "peak_MB");
+  if(stop >= HM::STAGE_FIELD) std::printf(" %9s %8s %8s", "energy", "misal_av", "misal_mx");
+  if(stop >= HM::STAGE_SINGULARITIES) std::printf(" %8s %6s %6s %6s %6s", "match_mx", "sing", "Comp", "Zz-in", "Zz-surf");
+  std::printf("  status\n");
   for(const std::string& m : models)
     for(double size : sizes)
     {
       const bool analytic = m.compare(0, 6, "shape:") == 0;
       const std::string input = analytic ? m : data + "/" + m + ".off";
-      Run r = run_one(input, analytic ? m.substr(6) : m, size, m == "elk", stop);
-      std::printf("%-14s %7.3f %9ld", r.model.c_str(), r.size, r.tets);
-      for(int k = 0; k <= int(stop); ++k)
+      const Run r = run_one(input, analytic ? m.substr(6) : m, size, m == "elk", stop);
+      const std::string& j = r.report;
+      std::printf("%-14s %7.3f %9.0f", r.model.c_str(), r.size, json_number(j, "tets"));
+      for(int k = 0; k <= int(stop); ++k) std::printf(" %8.2f", stage_seconds(j, HM::stage_name(HM::Stage(k))));
+      std::printf(" %8.1f", r.peak_kb / 1024.0);
+      if(stop >= HM::STAGE_FIELD)
+        std::printf(" %9.5f %8.3f %8.1f", json_number(j, "field_energy"), json_number(j, "field_misalignment_mean_deg"),
+                    json_number(j, "field_misalignment_max_deg"));
+      if(stop >= HM::STAGE_SINGULARITIES)
       {
-        if(k < r.stages_done) std::printf(" %13.2f", r.seconds[k]);
-        else std::printf(" %13s", "-");
+        const std::size_t p = j.find("\"singularities_before\"");
+        std::printf(" %8.1f %6.0f %6.0f %6.0f %6.0f", json_number(j, "matched_angle_max_deg"),
+                    json_number(j, "singular_edges", p), json_number(j, "compound", p), json_number(j, "zigzag_inner", p),
+                    json_number(j, "zigzag_surface", p));
       }
-      std::printf(" %9.2f %9.2f %9.1f  %s\n", r.mesh3, r.optimisation, r.peak_kb / 1024.0,
-                  r.ok ? "ok" : r.error.c_str());
+      std::printf("  %s\n", r.crashed ? "crashed" : first_error(j).c_str());
       std::fflush(stdout);
     }
   return 0;

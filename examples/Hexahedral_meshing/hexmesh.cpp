@@ -9,6 +9,7 @@
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
 #include <CGAL/Hexahedral_meshing/internal/io_utils.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -43,6 +44,8 @@ const char* usage =
   "  --feature-angle D  sharp-edge threshold in degrees (default 60)\n"
   "  --repair         repair a self-intersecting, open or non-manifold surface\n"
   "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
+  "  --frames FILE    use this frame field (one line per cell: 3x3 matrix row by row,\n"
+  "                   columns U V W) instead of computing one; needs a tet-mesh INPUT\n"
   "  --stop-after S   stop after stage S: tets, field, singularities, correction, map, hexes\n"
   "  --threads N      worker threads (default 1; results do not depend on N)\n"
   "  --quiet          no progress lines\n"
@@ -122,6 +125,11 @@ int main(int argc, char** argv)
       else if(a == "--hex-size") { options.hex_size = parse_real(a, next); ++i; }
       else if(a == "--feature-angle") { options.tetrahedralization.feature_angle = parse_real(a, next); ++i; }
       else if(a == "--repair") options.tetrahedralization.repair_surface = true;
+      else if(a == "--frames")
+      {
+        if(!next) throw Bad_argument{a + " needs a value"};
+        options.frame_field_file = next; ++i;
+      }
       else if(a == "--quiet") quiet = true;
       else if(a == "--threads")
       {
@@ -184,6 +192,8 @@ int main(int argc, char** argv)
     const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
     if(!dir.empty()) std::filesystem::create_directories(dir);
     if(r.completed >= HM::STAGE_TETS) HM::IO::write_tetrahedral_mesh(prefix + ".tets.mesh", r.tets);
+    if(r.completed >= HM::STAGE_SINGULARITIES)
+      HM::IO::write_singularity_graph(prefix + ".singularities.vtk", r.tets, {{&r.singularities_before, 0}});
     if(!r.hexes.hexes.empty())
     {
       HM::IO::write_hex_mesh(prefix + ".hex.mesh", r.hexes);

@@ -1,10 +1,12 @@
 // The light part of the package, compiled once: the compact mesh, the readers and
-// writers, and the pipeline driver.
+// writers, local refinement, and the pipeline driver.
 #define CGAL_HEXAHEDRAL_MESHING_COMPILE_TETRAHEDRAL_MESH
 #define CGAL_HEXAHEDRAL_MESHING_COMPILE_IO
 #define CGAL_HEXAHEDRAL_MESHING_COMPILE_PIPELINE
+#define CGAL_HEXAHEDRAL_MESHING_COMPILE_LOCAL_REFINEMENT
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>

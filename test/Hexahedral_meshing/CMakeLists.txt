@@ -24,3 +24,8 @@ add_test(NAME command_line
 add_test(NAME verdict
          COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality>
          WORKING_DIRECTORY ${HM_TEST_DIR})
+
+add_executable(test_frame_field test_frame_field.cpp)
+target_link_libraries(test_frame_field PRIVATE CGAL_Hexahedral_meshing)
+target_compile_definitions(test_frame_field PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_test(NAME frame_field COMMAND test_frame_field WORKING_DIRECTORY ${HM_TEST_DIR})

@@ -110,6 +110,29 @@ def main():
             rep = json.load(f)
         check(rep["tets"] > 1000 and any("repair" in w for w in rep["warnings"]), "elk repaired and meshed")
         check(rep["details"]["surface_euler_characteristic"] == 0, "elk keeps its handle (genus 1)")
+
+        # --- --stop-after singularities on every model: graph file and counts
+        for model in ("fandisk", "sphere", "elk"):
+            out = os.path.join(work, "sing_" + model)
+            args = [os.path.join(data_dir, model + ".off"), "-o", out, "--stop-after", "singularities", "--quiet"]
+            if model == "elk":
+                args.append("--repair")
+            r = run(hexmesh, args, work)
+            check(r.returncode == 0, "%s --stop-after singularities: exit %d: %s" % (model, r.returncode, r.stderr))
+            with open(out + ".report.json") as f:
+                rep = json.load(f)
+            sb = rep["singularities_before"]
+            check(sb is not None and sb["singular_edges"] > 0, "%s: singularities counted" % model)
+            check([s["name"] for s in rep["stages"]] == ["tets", "field", "singularities"], "%s: stages" % model)
+            with open(out + ".singularities.vtk") as f:
+                vtk = f.read()
+            ncells = int(vtk.split("CELL_TYPES ")[1].split()[0])
+            check(ncells == sb["singular_edges"] + rep["details"]["singular_boundary_vertices"],
+                  "%s: one VTK cell per singular edge and singular boundary vertex" % model)
+            for name in ("class", "valence", "surface", "zigzag", "stage"):
+                check("SCALARS %s int 1" % name in vtk, "%s: cell data %s" % (model, name))
+            check(rep["details"]["boundary_defect_quarter_turns"] == 4 * rep["details"]["surface_euler_characteristic"],
+                  "%s: Gauss-Bonnet in the report" % model)
     finally:
         shutil.rmtree(work)
     print("command line: %d failures" % failures)

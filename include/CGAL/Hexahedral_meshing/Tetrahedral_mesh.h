@@ -54,6 +54,17 @@ public:
   /// per-cell matchings `R_{c, neighbors[c][i]}` (DESIGN.md §4); kept mutually inverse
   /// by `set_matching()`
   std::vector<std::array<Matching, 4> > matchings;
+  /// per boundary facet, the frame axis along its outward normal (DESIGN.md §4):
+  /// `2 * k + (sign < 0)` for axis k of `frames[c]`; -1 on interior facets
+  std::vector<std::array<std::int8_t, 4> > normal_axes;
+
+  /// the normal axis k of boundary facet i of c and its sign (+1 or -1)
+  std::pair<int, int> normal_axis(int c, int i) const
+  {
+    const int code = normal_axes[c][i];
+    CGAL_precondition(code >= 0);
+    return {code / 2, (code % 2) ? -1 : 1};
+  }
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_cells() const { return cells.size(); }

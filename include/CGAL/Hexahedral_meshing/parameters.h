@@ -48,6 +48,8 @@ using CGAL::parameters::Default_named_parameters;
 using CGAL::parameters::default_values;
 using CGAL::parameters::get_parameter;
 using CGAL::parameters::choose_parameter;
+using CGAL::parameters::get_parameter_reference;
+using CGAL::parameters::is_default_parameter;
 
 #define CGAL_HM_add_named_parameter(X, Y)                                  \
   template <typename K>                                                    \

@@ -15,6 +15,8 @@
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/frame_field.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
 
 #include <functional>
 #include <string>
@@ -55,6 +57,9 @@ inline const char* stage_name(Stage s)
 struct Pipeline_options
 {
   Tetrahedralization_options tetrahedralization;
+  Frame_field_options frame_field;
+  /// a frame field to use instead of computing one (`IO::read_frame_field()` format)
+  std::string frame_field_file;
   /// target hex edge length, relative to the bounding-box diagonal
   double hex_size = 0.05;
   /// last stage to run
@@ -75,6 +80,8 @@ struct Pipeline_result
   /// the surface the tet mesh bounds (input or repaired; the tet boundary for tet input)
   Triangle_soup surface;
   Tetrahedral_mesh tets;
+  /// the singularity graph of the frame field, before correction
+  Singularity_graph singularities_before;
   Hex_mesh hexes;
   /// the last stage that completed, -1 if none
   int completed = -1;

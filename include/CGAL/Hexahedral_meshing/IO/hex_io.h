@@ -36,11 +36,14 @@ CGAL_HM_INLINE Hex_mesh read_hex_mesh(const std::string& filename);
 
 /// \ingroup PkgHexahedralMeshingIO
 /// writes line segments (pairs of point indices) as a VTK legacy unstructured grid of
-/// VTK_LINE cells with integer cell-data arrays, e.g. the singularity graph.
+/// VTK_LINE cells, followed by one VTK_VERTEX cell per entry of `vertex_cells`, with
+/// cell-data arrays (one value per segment, then per vertex cell), e.g. the singularity
+/// graph.
 CGAL_HM_INLINE void write_polylines_vtk(const std::string& filename,
                                         const std::vector<Point_3>& points,
                                         const std::vector<std::array<int, 2> >& segments,
-                                        const Data_arrays& cell_data = Data_arrays());
+                                        const Data_arrays& cell_data = Data_arrays(),
+                                        const std::vector<int>& vertex_cells = std::vector<int>());
 
 } // namespace IO
 } // namespace Hexahedral_meshing

@@ -513,6 +513,7 @@ prepare_tetrahedral_mesh(Tetrahedral_mesh& m, double feature_angle_deg)
     detect_boundary_features(m, feature_angle_deg);
   m.frames.clear();
   m.matchings.clear();
+  m.normal_axes.clear();
   return log;
 }
 

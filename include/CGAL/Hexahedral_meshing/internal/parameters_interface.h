@@ -15,3 +15,7 @@ CGAL_HM_add_named_parameter(sliver_bound_t, sliver_bound)
 // later stages
 CGAL_HM_add_named_parameter(hex_size_t, hex_size)
 CGAL_HM_add_named_parameter(reference_surface_t, reference_surface)
+// compute_frame_field()
+CGAL_HM_add_named_parameter(boundary_weight_t, boundary_weight)
+CGAL_HM_add_named_parameter(align_to_features_t, align_to_features)
+CGAL_HM_add_named_parameter(cell_frames_t, cell_frames)

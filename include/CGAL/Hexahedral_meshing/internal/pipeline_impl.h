@@ -11,6 +11,7 @@
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/assertions.h>
@@ -94,8 +95,65 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
                    internal::fixed(dihedral.first, 1) + "-" + internal::fixed(dihedral.second, 1) + " deg");
     if(o.stop_after == STAGE_TETS) return r;
 
+    // ---- frame field
+    timer.reset();
+    Frame_field_info field;
+    if(o.frame_field_file.empty())
+    {
+      // boundary cells across a crease are split, so that every frame can align with its
+      // cell's boundary facet exactly
+      const std::size_t splits = refine_boundary_cells(r.tets);
+      rep.details.emplace_back("boundary_refinement_splits", double(splits));
+      rep.tets = long(r.tets.number_of_cells());
+      rep.tet_vertices = long(r.tets.number_of_vertices());
+    }
+    if(!o.frame_field_file.empty())
+    {
+      IO::read_frame_field(o.frame_field_file, r.tets);
+      evaluate_frame_field(r.tets, field);
+      rep.warnings.push_back("frame field read from " + o.frame_field_file);
+    }
+    else
+      compute_frame_field(r.tets, o.frame_field, &field);
+    const double t_field = timer.time();
+    rep.details.emplace_back("field_energy_linear", field.energy_linear);
+    rep.details.emplace_back("field_energy", field.energy);
+    rep.details.emplace_back("field_misalignment_mean_deg", field.misalignment_mean_deg);
+    rep.details.emplace_back("field_misalignment_max_deg", field.misalignment_max_deg);
+    rep.details.emplace_back("field_cg_iterations", double(field.cg_iterations));
+    rep.details.emplace_back("field_linear_seconds", field.seconds_linear);
+    rep.details.emplace_back("field_smoothing_seconds", field.seconds_smoothing);
+    rep.details.emplace_back("field_smoothing_sweeps", double(field.smoothing_sweeps));
+    finish_stage(STAGE_FIELD, t_field,
+                 "energy " + internal::fixed(field.energy, 5) + ", boundary misalignment mean " +
+                   internal::fixed(field.misalignment_mean_deg, 2) + " deg, max " +
+                   internal::fixed(field.misalignment_max_deg, 1) + " deg, " + std::to_string(field.cg_iterations) +
+                   " CG iterations");
+    if(o.stop_after == STAGE_FIELD) return r;
+
+    // ---- matchings and singularity graph
+    timer.reset();
+    const Matching_info matching = compute_matchings(r.tets);
+    r.singularities_before = compute_singularity_graph(r.tets);
+    const double t_sing = timer.time();
+    const Singularity_counts sc = r.singularities_before.counts();
+    rep.singularities_before = sc;
+    rep.details.emplace_back("matched_angle_max_deg", matching.max_matched_angle_deg);
+    rep.details.emplace_back("matched_angle_mean_deg", matching.mean_matched_angle_deg);
+    rep.details.emplace_back("boundary_defect_quarter_turns", double(r.singularities_before.total_quarter_turns));
+    rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
+    rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
+    finish_stage(STAGE_SINGULARITIES, t_sing,
+                 std::to_string(sc.singular_edges) + " singular edges (" + std::to_string(sc.admissible) +
+                   " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
+                   std::to_string(sc.zigzag_inner) + " inner + " + std::to_string(sc.zigzag_surface) +
+                   " surface, " + std::to_string(r.singularities_before.boundary_vertices.size()) +
+                   " singular boundary vertices, max matched angle " +
+                   internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
+    if(o.stop_after == STAGE_SINGULARITIES) return r;
+
     // ---- the later stages are built by the next issues; say so rather than fake them
-    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_FIELD) + "' is not implemented yet");
+    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_CORRECTION) + "' is not implemented yet");
   }
   catch(const Error& e)
   {

@@ -625,17 +625,32 @@ CGAL_HM_INLINE Hex_mesh read_hex_mesh(const std::string& filename)
 
 CGAL_HM_INLINE void write_polylines_vtk(const std::string& filename, const std::vector<Point_3>& points,
                                         const std::vector<std::array<int, 2> >& segments,
-                                        const Data_arrays& cell_data)
+                                        const Data_arrays& cell_data, const std::vector<int>& vertex_cells)
 {
   using namespace internal;
   for(const auto& s : segments)
     for(int v : s)
       if(v < 0 || std::size_t(v) >= points.size())
         throw Error(INVALID_ARGUMENT, filename + ": segment vertex out of range");
+  for(int v : vertex_cells)
+    if(v < 0 || std::size_t(v) >= points.size())
+      throw Error(INVALID_ARGUMENT, filename + ": vertex cell out of range");
   std::string out;
   vtk_header(out, "Hexahedral_meshing polylines", points);
-  vtk_cells(out, segments, 3);
-  vtk_cell_data(out, segments.size(), cell_data);
+  const std::size_t n = segments.size() + vertex_cells.size();
+  out += "CELLS ";
+  append_number(out, (long long)(n));
+  out += ' ';
+  append_number(out, (long long)(3 * segments.size() + 2 * vertex_cells.size()));
+  out += '\n';
+  for(const auto& s : segments) { out += "2 "; append_indices(out, s, 0); out += '\n'; }
+  for(int v : vertex_cells) { out += "1 "; append_number(out, (long long)(v)); out += '\n'; }
+  out += "CELL_TYPES ";
+  append_number(out, (long long)(n));
+  out += '\n';
+  for(std::size_t i = 0; i < segments.size(); ++i) out += "3\n";
+  for(std::size_t i = 0; i < vertex_cells.size(); ++i) out += "1\n";
+  vtk_cell_data(out, n, cell_data);
   write_file_atomically(filename, out);
 }
 

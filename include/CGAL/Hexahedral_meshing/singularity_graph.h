@@ -1,0 +1,153 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Stage 2: matchings, boundary normal axes and the complete singularity graph, internal
+// and surface (DESIGN.md §4, §6.1; the paper's §4, eq. 5 and 6).
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_SINGULARITY_GRAPH_H
+#define CGAL_HEXAHEDRAL_MESHING_SINGULARITY_GRAPH_H
+
+#include <CGAL/Hexahedral_meshing/internal/config.h>
+#include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
+#include <CGAL/Hexahedral_meshing/Octahedral_group.h>
+#include <CGAL/Hexahedral_meshing/Report.h>
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Statistics of `compute_matchings()`.
+struct Matching_info
+{
+  /// the largest and mean angle (degrees) between the matched frames of neighbouring
+  /// cells, i.e. the rotation angle of `(F_s R_st)^T F_t` over interior facets
+  double max_matched_angle_deg = 0, mean_matched_angle_deg = 0;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// computes the matching `R_st = argmin_R ||F_t - F_s R||` of every interior facet (stored
+/// on both sides, mutually inverse) and the normal axis of every boundary facet (the frame
+/// axis closest to its outward normal), from `mesh.frames`.
+CGAL_HM_INLINE Matching_info compute_matchings(Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// A singular edge (interior or on the boundary).
+struct Singular_edge
+{
+  /// the vertices, lower index first: the type is that of the edge oriented from the first
+  /// to the second
+  std::array<int, 2> vertices;
+  /// the cell the type is expressed in: the smallest cell index of an interior edge's ring,
+  /// the first cell of a surface edge's fan (counter-clockwise about the edge)
+  int cell = -1;
+  /// the holonomy (eq. 5 for interior edges, eq. 6 for surface edges)
+  Octahedral_group::Element type = 0;
+  Octahedral_group::Class type_class = Octahedral_group::IDENTITY;
+  bool surface = false;
+  /// interior: rotation about a coordinate axis; surface: a quarter turn about a
+  /// tangential axis (a sharp edge)
+  bool admissible = false;
+  /// interior: body- or face-diagonal rotation; surface: anything but flat, sharp or fold
+  bool compound = false;
+  /// surface: a half turn (a fold)
+  bool fold = false;
+  /// the hex valence the type implies: 3 or 5 (quarter turns), 2 or 6 (half turns),
+  /// 1 or 3 for convex or concave sharp surface edges; 0 otherwise
+  int valence = 0;
+  /// part of a zigzag
+  bool zigzag = false;
+  /// admissible types: angle (degrees) between the rotation axis and the edge
+  double axis_angle_deg = 0;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// A boundary vertex whose parameter-domain angle defect is not zero, in quarter turns
+/// (+1 at the corners of a cube, -1 at a saddle corner); only 0 and +-1 are admissible.
+struct Singular_vertex
+{
+  int vertex = -1;
+  int quarter_turns = 0;
+  bool admissible() const { return quarter_turns == 1 || quarter_turns == -1; }
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Two singular edges p-x and x-q in one facet, of equal types w.r.t. `cell` when read
+/// as the path p -> x -> q (DESIGN.md §6.1).
+struct Zigzag
+{
+  int cell = -1, facet = -1;
+  std::array<int, 3> path;     ///< p, x, q
+  std::array<int, 2> edges;    ///< indices into `Singularity_graph::edges`
+  bool surface = false;        ///< both edges on the boundary
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// A maximal chain of singular edges between nodes (or a closed loop).
+struct Singular_polyline
+{
+  std::vector<int> edges;      ///< indices into `Singularity_graph::edges`, in order
+  std::vector<int> vertices;   ///< edges.size() + 1 vertices (first == last if closed)
+  bool closed = false;
+  bool surface = false;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// The singularity graph of a frame field with its matchings.
+struct Singularity_graph
+{
+  std::vector<Singular_edge> edges;
+  std::vector<Singular_vertex> boundary_vertices;
+  /// graph nodes: vertices where polylines meet or end, or change kind
+  std::vector<int> nodes;
+  std::vector<Singular_polyline> polylines;
+  std::vector<Zigzag> zigzags;
+  std::size_t interior_edge_count = 0, boundary_edge_count = 0, boundary_vertex_count = 0;
+  /// sum of the boundary angle defects, in quarter turns (4 chi by Gauss-Bonnet)
+  long total_quarter_turns = 0;
+  /// boundary vertices whose defect disagrees (mod 4) with the product of the surface
+  /// transitions around them: 0 unless the normal axes are inconsistent
+  std::size_t defect_mismatches = 0;
+
+  /// the paper's Table 1 counts
+  Singularity_counts counts() const;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// computes the singularity graph of `mesh` from its frames, matchings and normal axes
+/// (see `compute_matchings()`): the type of every interior edge (holonomy around it,
+/// DESIGN.md §4) and of every boundary edge (the fan closed by the hinge rotation and the
+/// best of the four transitions that keep the normal axes, paper eq. 6), the angle defect
+/// of every boundary vertex, the zigzags and the polylines.  Deterministic.
+CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the type of edge (a, b) oriented from a to b, expressed in cell c (which must contain
+/// it): the interior holonomy, or the surface loop of eq. 6 started at c
+CGAL_HM_INLINE Octahedral_group::Element edge_type(const Tetrahedral_mesh& mesh, int a, int b, int c);
+
+namespace IO {
+/// \ingroup PkgHexahedralMeshingIO
+/// writes one or more singularity graphs of `mesh` as VTK: one VTK_LINE cell per singular
+/// edge and one VTK_VERTEX cell per singular boundary vertex, with cell data `class` (the
+/// class of the type, `Octahedral_group::Class`), `surface`, `admissible`, `compound`,
+/// `fold`, `valence`, `zigzag`, `defect_quarter_turns` (vertex cells) and `stage` (the
+/// second member of each pair, e.g. 0 before correction, 1 after).
+CGAL_HM_INLINE void write_singularity_graph(const std::string& filename, const Tetrahedral_mesh& mesh,
+                                            const std::vector<std::pair<const Singularity_graph*, int> >& graphs);
+} // namespace IO
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#if !defined(CGAL_HEXAHEDRAL_MESHING_SEPARATE_COMPILATION) || \
+    defined(CGAL_HEXAHEDRAL_MESHING_COMPILE_SINGULARITY_GRAPH)
+#include <CGAL/Hexahedral_meshing/internal/singularity_graph_impl.h>
+#endif
+
+#endif // CGAL_HEXAHEDRAL_MESHING_SINGULARITY_GRAPH_H
