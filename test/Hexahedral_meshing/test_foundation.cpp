@@ -17,6 +17,8 @@
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
 #include <CGAL/Hexahedral_meshing/internal/io_utils.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
 
 #include <Eigen/Geometry>
 
@@ -29,6 +31,7 @@
 namespace HM = CGAL::Hexahedral_meshing;
 typedef HM::Octahedral_group G;
 typedef HM::Point_3 Point_3;
+typedef HM::Vector_3 Vector_3;
 
 static const std::string tmp = "foundation_tmp/";
 
@@ -511,6 +514,94 @@ static void test_tet_checks()
   }
 }
 
+// --------------------------------------------------------------------- local refinement
+static double singular_length(const HM::Tetrahedral_mesh& m, const HM::Singularity_graph& g, bool surface)
+{
+  double l = 0;
+  for(const HM::Singular_edge& e : g.edges)
+    if(e.surface == surface) l += std::sqrt(CGAL::squared_distance(m.points[e.vertices[0]], m.points[e.vertices[1]]));
+  return l;
+}
+
+static void test_local_refinement()
+{
+  HM::Tetrahedral_mesh m = kuhn_cube(3);
+  HM::prepare_tetrahedral_mesh(m);
+  std::mt19937 rng(21);
+  m.frames.resize(m.cells.size());
+  for(auto& F : m.frames) F = random_rotation(rng);
+  HM::compute_matchings(m);
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  const double interior_length = singular_length(m, before, false), surface_length = singular_length(m, before, true);
+  HM_CHECK(!before.edges.empty());
+  auto volume = [](const HM::Tetrahedral_mesh& t) {
+    double v = 0;
+    for(const auto& c : t.cells) v += CGAL::volume(t.points[c[0]], t.points[c[1]], t.points[c[2]], t.points[c[3]]);
+    return v;
+  };
+  std::uniform_int_distribution<int> pick_edge(0, 5);
+  static const int ce[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  int splits = 0;
+  HM::Vertex_cell_index index(m);
+  for(int k = 0; k < 60; ++k)
+  {
+    std::uniform_int_distribution<int> pick_cell(0, int(m.cells.size()) - 1);
+    const int c = pick_cell(rng), e = pick_edge(rng);
+    const int a = m.cells[c][ce[e][0]], b = m.cells[c][ce[e][1]];
+    const std::size_t nv = m.points.size(), nc = m.cells.size();
+    const int v = HM::split_edge(m, a, b, k % 2 ? &index : nullptr);
+    if(k % 2 == 0) index = HM::Vertex_cell_index(m);
+    if(v < 0) continue;
+    ++splits;
+    HM_CHECK_EQ(std::size_t(v), nv);
+    HM_CHECK(m.cells.size() > nc);
+    HM_CHECK_EQ(m.points[v], CGAL::midpoint(m.points[a], m.points[b]));
+  }
+  HM_CHECK(splits > 40);
+  HM::Tetrahedral_mesh_check chk = HM::check_tetrahedral_mesh(m);
+  HM_CHECK(chk.valid);
+  HM_CHECK_EQ(chk.euler_characteristic, 2L);
+  HM_CHECK_NEAR(volume(m), 27., 1e-10);
+  std::size_t not_inverse = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      const int n = m.neighbors[c][i];
+      if(n >= 0 && m.matchings[n][m.mirror_index(int(c), i)] != G::inverse(m.matchings[c][i])) ++not_inverse;
+      if(n < 0) HM_CHECK(m.facet_patches[c][i] >= 0 && m.normal_axes[c][i] >= 0);
+    }
+  HM_CHECK_EQ(not_inverse, std::size_t(0));
+  // the adjacency kept by the splits is the one a rebuild finds
+  {
+    HM::Tetrahedral_mesh r = m;
+    HM_CHECK_EQ(r.build_adjacency(), std::size_t(0));
+    HM_CHECK(r.neighbors == m.neighbors);
+  }
+  // the singular set is only subdivided: same length, same boundary defects
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM_CHECK_NEAR(singular_length(m, after, false), interior_length, 1e-9);
+  HM_CHECK_NEAR(singular_length(m, after, true), surface_length, 1e-9);
+  HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  HM_CHECK_EQ(after.boundary_vertices.size(), before.boundary_vertices.size());
+  // boundary-cell refinement: each of the 6 Kuhn tets of a cube has two boundary facets on
+  // two faces of the cube; the edge opposite to their common edge is the cube diagonal,
+  // shared by all six: one split, 12 cells with one boundary facet each
+  {
+    HM::Tetrahedral_mesh k = kuhn_cube(1);
+    HM::prepare_tetrahedral_mesh(k);
+    HM_CHECK_EQ(HM::refine_boundary_cells(k), std::size_t(1));
+    HM_CHECK(HM::check_tetrahedral_mesh(k).valid);
+    HM_CHECK_EQ(k.cells.size(), std::size_t(12));
+    for(std::size_t c = 0; c < k.cells.size(); ++c)
+    {
+      int nb = 0;
+      for(int i = 0; i < 4; ++i) nb += k.neighbors[c][i] < 0;
+      HM_CHECK_EQ(nb, 1);
+    }
+    HM_CHECK_EQ(HM::refine_boundary_cells(k), std::size_t(0)); // nothing left to split
+  }
+}
+
 // --------------------------------------------------------------------- tet I/O
 static std::string vtk_binary_tets(const HM::Tetrahedral_mesh& m, bool v51)
 {
@@ -790,6 +881,7 @@ int main()
   test_surface_readers();
   test_bad_surfaces();
   test_tet_checks();
+  test_local_refinement();
   test_tet_io();
   test_hex_quality();
   test_parameters_and_report();

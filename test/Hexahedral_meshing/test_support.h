@@ -37,9 +37,19 @@ inline int finish(const char* name)
 } // namespace hm_test
 
 #define HM_CHECK(c) hm_test::report(bool(c), #c, __FILE__, __LINE__)
-#define HM_CHECK_EQ(a, b) hm_test::report((a) == (b), #a " == " #b, __FILE__, __LINE__, hm_test::values((a), (b)))
-#define HM_CHECK_NEAR(a, b, tol) \
-  hm_test::report(std::abs(double(a) - double(b)) <= (tol), #a " ~= " #b, __FILE__, __LINE__, hm_test::values((a), (b)))
+// each operand is evaluated exactly once
+#define HM_CHECK_EQ(a, b)                                                                          \
+  do {                                                                                             \
+    const auto& hm_a_ = (a);                                                                       \
+    const auto& hm_b_ = (b);                                                                       \
+    hm_test::report(hm_a_ == hm_b_, #a " == " #b, __FILE__, __LINE__, hm_test::values(hm_a_, hm_b_)); \
+  } while(0)
+#define HM_CHECK_NEAR(a, b, tol)                                                                   \
+  do {                                                                                             \
+    const double hm_a_ = double(a), hm_b_ = double(b);                                             \
+    hm_test::report(std::abs(hm_a_ - hm_b_) <= (tol), #a " ~= " #b, __FILE__, __LINE__,             \
+                    hm_test::values(hm_a_, hm_b_));                                                 \
+  } while(0)
 // the statement must throw CGAL::Hexahedral_meshing::Error with the given code
 #define HM_CHECK_THROWS(stmt, expected_code)                                                        \
   do {                                                                                             \
