@@ -192,7 +192,10 @@ int main(int argc, char** argv)
     const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
     if(!dir.empty()) std::filesystem::create_directories(dir);
     if(r.completed >= HM::STAGE_TETS) HM::IO::write_tetrahedral_mesh(prefix + ".tets.mesh", r.tets);
-    if(r.completed >= HM::STAGE_SINGULARITIES)
+    if(r.completed >= HM::STAGE_CORRECTION)
+      HM::IO::write_singularity_graph(prefix + ".singularities.vtk", r.tets,
+                                      {{&r.singularities_before, 0}, {&r.singularities_after, 1}});
+    else if(r.completed >= HM::STAGE_SINGULARITIES)
       HM::IO::write_singularity_graph(prefix + ".singularities.vtk", r.tets, {{&r.singularities_before, 0}});
     if(!r.hexes.hexes.empty())
     {

@@ -29,3 +29,8 @@ add_executable(test_frame_field test_frame_field.cpp)
 target_link_libraries(test_frame_field PRIVATE CGAL_Hexahedral_meshing)
 target_compile_definitions(test_frame_field PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_test(NAME frame_field COMMAND test_frame_field WORKING_DIRECTORY ${HM_TEST_DIR})
+
+add_executable(test_correction test_correction.cpp)
+target_link_libraries(test_correction PRIVATE CGAL_Hexahedral_meshing)
+target_compile_definitions(test_correction PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_test(NAME correction COMMAND test_correction WORKING_DIRECTORY ${HM_TEST_DIR})

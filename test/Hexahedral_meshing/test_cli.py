@@ -91,6 +91,22 @@ def main():
         check(rep2["tets"] == rep["tets"] and rep2["tet_vertices"] == rep["tet_vertices"], "same tet mesh read back")
         check(rep2["details"]["tet_feature_corners"] == 8, "cube corners found again on the tet boundary")
 
+        # --- --stop-after correction: before and after in the graph file, counts in the report
+        for model in ("shape:cube", "shape:cylinder", os.path.join(data_dir, "sphere.off"), os.path.join(data_dir, "fandisk.off")):
+            out = os.path.join(work, "corr_" + os.path.basename(model).replace(":", "_"))
+            r = run(hexmesh, [model, "-o", out, "--stop-after", "correction", "--quiet"], work)
+            check(r.returncode == 0, "%s --stop-after correction: exit %d: %s" % (model, r.returncode, r.stderr))
+            with open(out + ".report.json") as f:
+                rep = json.load(f)
+            sa = rep["singularities_after"]
+            check(sa is not None and sa["compound"] == 0 and sa["zigzag_inner"] + sa["zigzag_surface"] == 0,
+                  "%s: corrected" % model)
+            check(rep["correction"] is not None and rep["correction"]["compound_splits"] >= 0, "%s: correction counts" % model)
+            with open(out + ".singularities.vtk") as f:
+                vtk = f.read()
+            stage = vtk.split("SCALARS stage int 1\nLOOKUP_TABLE default\n")[1].split()
+            check("0" in stage and "1" in stage, "%s: the graph file has the graph before and after" % model)
+
         # --- the full pipeline: stages not written yet say so, exit 3, report written
         r = run(hexmesh, ["shape:cube", "-o", prefix + "_full", "--tet-size", "0.1", "--quiet"], work)
         check(r.returncode == 3, "full pipeline: exit %d (3 expected while stages are missing)" % r.returncode)

@@ -52,18 +52,32 @@ public:
   /// per-cell frame (columns U, V, W), filled by the frame-field stage
   std::vector<Eigen::Matrix3d> frames;
   /// per-cell matchings `R_{c, neighbors[c][i]}` (DESIGN.md §4); kept mutually inverse
-  /// by `set_matching()`
+  /// by `set_matching()`.  On a boundary facet the entry is the matching into a ghost
+  /// cell outside (identity until the correction changes it): the facet's constrained
+  /// parameter axis is then `matchings[c][i]` applied to its normal axis (see
+  /// `parameter_normal_axis()`), and it enters the types of the facet's surface edges.
   std::vector<std::array<Matching, 4> > matchings;
   /// per boundary facet, the frame axis along its outward normal (DESIGN.md §4):
   /// `2 * k + (sign < 0)` for axis k of `frames[c]`; -1 on interior facets
   std::vector<std::array<std::int8_t, 4> > normal_axes;
 
-  /// the normal axis k of boundary facet i of c and its sign (+1 or -1)
+  /// the normal axis k of boundary facet i of c and its sign (+1 or -1): the frame axis
+  /// closest to the outward normal
   std::pair<int, int> normal_axis(int c, int i) const
   {
     const int code = normal_axes[c][i];
     CGAL_precondition(code >= 0);
     return {code / 2, (code % 2) ? -1 : 1};
+  }
+  /// the axis (and sign) of cell c's parameters that is constant on boundary facet i: the
+  /// normal axis carried by the facet's ghost matching, `K e_k` with K = matchings[c][i]
+  std::pair<int, int> parameter_normal_axis(int c, int i) const
+  {
+    const std::pair<int, int> a = normal_axis(c, i);
+    const Octahedral_group::Matrix& K = Octahedral_group::matrix(matchings[c][i]);
+    for(int r = 0; r < 3; ++r)
+      if(K[r][a.first] != 0) return {r, K[r][a.first] * a.second};
+    return a;
   }
 
   std::size_t number_of_vertices() const { return points.size(); }

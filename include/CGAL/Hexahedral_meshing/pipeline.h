@@ -17,6 +17,7 @@
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/singularity_correction.h>
 
 #include <functional>
 #include <string>
@@ -60,6 +61,7 @@ struct Pipeline_options
   Frame_field_options frame_field;
   /// a frame field to use instead of computing one (`IO::read_frame_field()` format)
   std::string frame_field_file;
+  Correction_options correction;
   /// target hex edge length, relative to the bounding-box diagonal
   double hex_size = 0.05;
   /// last stage to run
@@ -82,6 +84,8 @@ struct Pipeline_result
   Tetrahedral_mesh tets;
   /// the singularity graph of the frame field, before correction
   Singularity_graph singularities_before;
+  /// and after it (the mesh holds the vertices of both: refinement appends vertices)
+  Singularity_graph singularities_after;
   Hex_mesh hexes;
   /// the last stage that completed, -1 if none
   int completed = -1;

@@ -64,6 +64,8 @@ struct Singular_edge
   bool zigzag = false;
   /// admissible types: angle (degrees) between the rotation axis and the edge
   double axis_angle_deg = 0;
+  /// surface edges: the two boundary facets (cell, local facet), first and last of the fan
+  std::array<std::array<int, 2>, 2> boundary_facets = {{{{-1, -1}}, {{-1, -1}}}};
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -130,6 +132,13 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
 /// the type of edge (a, b) oriented from a to b, expressed in cell c (which must contain
 /// it): the interior holonomy, or the surface loop of eq. 6 started at c
 CGAL_HM_INLINE Octahedral_group::Element edge_type(const Tetrahedral_mesh& mesh, int a, int b, int c);
+
+namespace internal {
+// the type and classification of edge a -> b (a < b) from a cell c containing it; returns
+// true if the edge is singular (and fills e); `boundary` tells whether it is a surface edge
+CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& mesh, int a, int b, int c, Singular_edge& e,
+                                  bool* boundary = nullptr);
+} // namespace internal
 
 namespace IO {
 /// \ingroup PkgHexahedralMeshingIO

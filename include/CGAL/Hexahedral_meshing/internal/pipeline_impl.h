@@ -152,8 +152,39 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
                    internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
     if(o.stop_after == STAGE_SINGULARITIES) return r;
 
+    // ---- correction: zigzag removal, compound split, re-smoothing
+    timer.reset();
+    Correction_info corr;
+    try
+    {
+      r.singularities_after = correct_singularities(r.tets, o.correction, &corr);
+    }
+    catch(const Error&)
+    {
+      rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
+      throw;
+    }
+    const double t_corr = timer.time();
+    rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
+    rep.singularities_after = corr.after;
+    rep.tets = long(r.tets.number_of_cells());
+    rep.tet_vertices = long(r.tets.number_of_vertices());
+    rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
+    rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
+    rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
+    rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
+    finish_stage(STAGE_CORRECTION, t_corr,
+                 std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
+                   " compound splits (+" + std::to_string(corr.cells_added) + " cells); now " +
+                   std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
+                   " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +
+                   " zigzags; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
+                   internal::fixed(corr.matched_angle_after_correction, 1) + " -> " +
+                   internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
+    if(o.stop_after == STAGE_CORRECTION) return r;
+
     // ---- the later stages are built by the next issues; say so rather than fake them
-    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_CORRECTION) + "' is not implemented yet");
+    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_MAP) + "' is not implemented yet");
   }
   catch(const Error& e)
   {

@@ -145,8 +145,11 @@ inline G::Element ring_type(const Tetrahedral_mesh& m, int a, int b, const Edge_
   for(std::size_t i = 0; i < r.ccw_facet.size(); ++i) M = G::product(M, m.matchings[r.cells[i]][r.ccw_facet[i]]);
   if(!r.boundary) return M;
   const Eigen::Vector3d d = eigen_point(m.points[b]) - eigen_point(m.points[a]);
-  // outside, from the last facet back to the first
-  return G::product(M, surface_transition(m, r.cells.back(), r.last_facet, r.cells.front(), r.first_facet, d));
+  // outside: into the ghost of the last facet (its boundary matching K_b), across the edge
+  // to the ghost of the first facet, back into the first cell (K_a^-1)
+  M = G::product(M, m.matchings[r.cells.back()][r.last_facet]);
+  M = G::product(M, surface_transition(m, r.cells.back(), r.last_facet, r.cells.front(), r.first_facet, d));
+  return G::product(M, G::inverse(m.matchings[r.cells.front()][r.first_facet]));
 }
 
 inline std::uint64_t edge_key(int a, int b)
@@ -170,6 +173,69 @@ inline double cell_dihedral_at_edge(const Tetrahedral_mesh& m, int c, int a, int
   // the two facets containing the edge are opposite x and y; angle between their planes
   const Eigen::Vector3d nx = facet_unit_normal(m, c, x), ny = facet_unit_normal(m, c, y);
   return CGAL_PI - std::acos((std::max)(-1., (std::min)(1., nx.dot(ny))));
+}
+
+// The type and classification of edge a -> b (a < b), from any cell c containing it.
+// Returns true if the edge is singular (and fills e).
+CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& m, int a, int b, int c, Singular_edge& e, bool* boundary)
+{
+  Edge_ring r;
+  if(!edge_ring(m, a, b, c, r)) return false;
+  if(boundary) *boundary = r.boundary;
+  const G::Element M = ring_type(m, a, b, r);
+  if(M == G::identity) return false;
+  e = Singular_edge();
+  e.vertices = {{a, b}};
+  e.cell = r.cells.front();
+  e.type = M;
+  e.type_class = G::class_of(M);
+  e.surface = r.boundary;
+  if(r.boundary) e.boundary_facets = {{{{r.cells.front(), r.first_facet}}, {{r.cells.back(), r.last_facet}}}};
+  const Eigen::Vector3d d = (eigen_point(m.points[b]) - eigen_point(m.points[a])).normalized();
+  if(!r.boundary)
+  {
+    e.admissible = (e.type_class == G::AXIS_QUARTER_TURN || e.type_class == G::AXIS_HALF_TURN);
+    e.compound = !e.admissible;
+    if(e.type_class == G::AXIS_QUARTER_TURN)
+    {
+      // the frames turn by -(sign of M) 90 degrees about F e_k along a counter-clockwise
+      // loop; +90 degrees about the edge is an index +1/4: 3 hexes around
+      const double along = m.frames[e.cell].col(G::axis(M)).dot(d);
+      e.valence = 4 + G::quarter_turn_sign(M) * (along >= 0 ? 1 : -1);
+    }
+    else if(e.type_class == G::AXIS_HALF_TURN)
+    {
+      // +-180 degrees: the type cannot tell 2 from 6; the accumulated turning can
+      double alpha = 0;
+      for(std::size_t i = 0; i < r.cells.size(); ++i)
+      {
+        const int s = r.cells[i], t = r.cells[(i + 1) % r.cells.size()];
+        const Eigen::Matrix3d W = m.frames[t] * (m.frames[s] * G::to_matrix3d(m.matchings[s][r.ccw_facet[i]])).transpose();
+        alpha += rotation_about(W, d);
+      }
+      e.valence = alpha >= 0 ? 2 : 6;
+    }
+  }
+  else
+  {
+    // the normal axis the ghost of the first facet constrains
+    const int normal_axis = m.parameter_normal_axis(r.cells.front(), r.first_facet).first;
+    e.admissible = e.type_class == G::AXIS_QUARTER_TURN && G::axis(M) != normal_axis;
+    e.fold = e.type_class == G::AXIS_HALF_TURN;
+    e.compound = !e.admissible && !e.fold;
+    if(e.admissible)
+    {
+      double beta = 0;
+      for(int cc : r.cells) beta += cell_dihedral_at_edge(m, cc, a, b);
+      e.valence = int(std::lround(beta / (0.5 * CGAL_PI)));
+    }
+  }
+  if(e.type_class == G::AXIS_QUARTER_TURN || e.type_class == G::AXIS_HALF_TURN)
+  {
+    const Eigen::Vector3d axis = m.frames[e.cell].col(G::axis(M));
+    e.axis_angle_deg = std::acos((std::min)(1., std::abs(axis.dot(d)))) * 180. / CGAL_PI;
+  }
+  return true;
 }
 
 } // namespace internal
@@ -276,62 +342,9 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
   std::vector<Singular_edge> found(all.size());
   std::vector<char> singular(all.size(), 0), is_boundary(all.size(), 0);
   parallel_for_each_index(all.size(), [&](std::size_t k) {
-    const int a = all[k][0], b = all[k][1];
-    Edge_ring r;
-    if(!edge_ring(m, a, b, all[k][2], r)) return;
-    is_boundary[k] = r.boundary;
-    const G::Element M = ring_type(m, a, b, r);
-    if(M == G::identity) return;
-    Singular_edge& e = found[k];
-    e.vertices = {{a, b}};
-    e.cell = r.cells.front();
-    e.type = M;
-    e.type_class = G::class_of(M);
-    e.surface = r.boundary;
-    const Eigen::Vector3d d = (eigen_point(m.points[b]) - eigen_point(m.points[a])).normalized();
-    if(!r.boundary)
-    {
-      e.admissible = (e.type_class == G::AXIS_QUARTER_TURN || e.type_class == G::AXIS_HALF_TURN);
-      e.compound = !e.admissible;
-      if(e.type_class == G::AXIS_QUARTER_TURN)
-      {
-        // the frames turn by -(sign of M) 90 degrees about F e_k along a counter-clockwise
-        // loop; +90 degrees about the edge is an index +1/4: 3 hexes around
-        const double along = m.frames[e.cell].col(G::axis(M)).dot(d);
-        e.valence = 4 + G::quarter_turn_sign(M) * (along >= 0 ? 1 : -1);
-      }
-      else if(e.type_class == G::AXIS_HALF_TURN)
-      {
-        // +-180 degrees: the type cannot tell 2 from 6; the accumulated turning can
-        double alpha = 0;
-        for(std::size_t i = 0; i < r.cells.size(); ++i)
-        {
-          const int s = r.cells[i], t = r.cells[(i + 1) % r.cells.size()];
-          const Eigen::Matrix3d W = m.frames[t] * (m.frames[s] * G::to_matrix3d(m.matchings[s][r.ccw_facet[i]])).transpose();
-          alpha += rotation_about(W, d);
-        }
-        e.valence = alpha >= 0 ? 2 : 6;
-      }
-    }
-    else
-    {
-      const int normal_axis = m.normal_axis(r.cells.front(), r.first_facet).first;
-      e.admissible = e.type_class == G::AXIS_QUARTER_TURN && G::axis(M) != normal_axis;
-      e.fold = e.type_class == G::AXIS_HALF_TURN;
-      e.compound = !e.admissible && !e.fold;
-      if(e.admissible)
-      {
-        double beta = 0;
-        for(int c : r.cells) beta += cell_dihedral_at_edge(m, c, a, b);
-        e.valence = int(std::lround(beta / (0.5 * CGAL_PI)));
-      }
-    }
-    if(e.type_class == G::AXIS_QUARTER_TURN || e.type_class == G::AXIS_HALF_TURN)
-    {
-      const Eigen::Vector3d axis = m.frames[e.cell].col(G::axis(M));
-      e.axis_angle_deg = std::acos((std::min)(1., std::abs(axis.dot(d)))) * 180. / CGAL_PI;
-    }
-    singular[k] = 1;
+    bool boundary = false;
+    singular[k] = classify_edge(m, all[k][0], all[k][1], all[k][2], found[k], &boundary);
+    is_boundary[k] = boundary;
   });
   for(std::size_t k = 0; k < all.size(); ++k)
   {

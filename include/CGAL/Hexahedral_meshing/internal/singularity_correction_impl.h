@@ -1,0 +1,574 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Implementation of <CGAL/Hexahedral_meshing/singularity_correction.h>.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_SINGULARITY_CORRECTION_IMPL_H
+#define CGAL_HEXAHEDRAL_MESHING_INTERNAL_SINGULARITY_CORRECTION_IMPL_H
+
+#include <CGAL/Hexahedral_meshing/singularity_correction.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/internal/parallel.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <functional>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+namespace internal {
+
+typedef Octahedral_group G;
+
+// the vertices of facet i of c as a cycle, counter-clockwise about c -> neighbour; true if
+// a -> b is one of its directed edges
+inline bool facet_has_directed_edge(const Tetrahedral_mesh& m, int c, int i, int a, int b)
+{
+  const std::array<int, 3> f = m.facet(c, i);
+  for(int k = 0; k < 3; ++k)
+    if(f[k] == a && f[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+inline int singular_edges_of_facet(const Tetrahedral_mesh& m, int c, int i)
+{
+  const std::array<int, 3> f = m.facet(c, i);
+  int n = 0;
+  for(int k = 0; k < 3; ++k) n += edge_type(m, f[k], f[(k + 1) % 3], c) != G::identity;
+  return n;
+}
+
+// the local facet of c whose vertices are a, b, d, or -1
+inline int facet_with_vertices(const Tetrahedral_mesh& m, int c, int a, int b, int d)
+{
+  for(int i = 0; i < 4; ++i)
+  {
+    const int v = m.cells[c][i];
+    if(v != a && v != b && v != d && m.local_index(c, a) >= 0 && m.local_index(c, b) >= 0 &&
+       m.local_index(c, d) >= 0)
+      return i;
+  }
+  return -1;
+}
+
+inline Eigen::Matrix3d polar_rotation(const Eigen::Matrix3d& M)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU(), V = svd.matrixV();
+  if((U * V.transpose()).determinant() < 0) U.col(2) = -U.col(2);
+  return U * V.transpose();
+}
+
+inline Eigen::Vector3d point_vector(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+
+inline Eigen::Vector3d facet_normal_vector(const Tetrahedral_mesh& m, int c, int i)
+{
+  const std::array<int, 3> f = m.facet(c, i);
+  const Eigen::Vector3d p = point_vector(m.points[f[0]]);
+  return (point_vector(m.points[f[1]]) - p).cross(point_vector(m.points[f[2]]) - p);
+}
+
+// The fan from x-p to x-q through the link of x: a shortest path p v_1 ... q over the
+// allowed link vertices (breadth first, smallest indices first: deterministic).
+inline std::vector<int> link_path(const Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, int p, int q,
+                                  const std::function<bool(int)>& allowed)
+{
+  std::map<int, std::set<int> > adjacency;
+  for(int c : index.cells_of(x))
+  {
+    int others[3], k = 0;
+    for(int v : m.cells[c]) if(v != x) others[k++] = v;
+    for(int a = 0; a < 3; ++a)
+      for(int b = a + 1; b < 3; ++b)
+        if(allowed(others[a]) && allowed(others[b]))
+        {
+          adjacency[others[a]].insert(others[b]);
+          adjacency[others[b]].insert(others[a]);
+        }
+  }
+  std::map<int, int> parent;
+  std::vector<int> queue(1, p);
+  parent[p] = p;
+  for(std::size_t k = 0; k < queue.size() && !parent.count(q); ++k)
+    for(int w : adjacency[queue[k]])
+      if(!parent.count(w)) { parent[w] = queue[k]; queue.push_back(w); }
+  std::vector<int> path;
+  if(!parent.count(q)) return path;
+  for(int v = q; v != p; v = parent[v]) path.push_back(v);
+  path.push_back(p);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Moves the singularity of x-p across the fan x v_j v_j+1 of `path`, cancelling edge by
+// edge, and checks the result: x-q no longer compound, x-p and the inner fan edges
+// regular, the path admissible.  On failure the matchings are restored.
+inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path)
+{
+  struct Saved { int cell, facet; G::Element old; };
+  std::vector<Saved> saved;
+  const int p = path.front(), q = path.back();
+  bool ok = path.size() >= 2;
+  for(std::size_t j = 0; ok && j + 1 < path.size(); ++j)
+  {
+    const int a = path[j], b = path[j + 1];
+    int s = -1, i = -1;
+    for(int c : index.cells_of(x))
+    {
+      const int f = facet_with_vertices(m, c, x, a, b);
+      if(f >= 0 && (s < 0 || c < s)) { s = c; i = f; }
+    }
+    if(s < 0) { ok = false; break; }
+    // the edge x-a, read counter-clockwise about the facet of s
+    const bool forward = facet_has_directed_edge(m, s, i, x, a);
+    const G::Element T = forward ? edge_type(m, x, a, s) : edge_type(m, a, x, s);
+    saved.push_back({s, i, m.matchings[s][i]});
+    apply_facet_transformation(m, s, i, G::inverse(T));
+  }
+  auto state = [&](int a, int b, bool& singular, bool& compound) {
+    Singular_edge e;
+    singular = classify_edge(m, std::min(a, b), std::max(a, b), index.cell_with_edge(m, a, b), e);
+    compound = singular && !e.admissible;
+  };
+  bool singular, compound;
+  if(ok) { state(x, q, singular, compound); ok = !compound; }
+  if(ok) { state(x, p, singular, compound); ok = !singular; }
+  for(std::size_t j = 1; ok && j + 1 < path.size(); ++j) { state(x, path[j], singular, compound); ok = !singular; }
+  for(std::size_t j = 0; ok && j + 1 < path.size(); ++j) { state(path[j], path[j + 1], singular, compound); ok = !compound; }
+  if(!ok)
+    for(auto it = saved.rbegin(); it != saved.rend(); ++it) m.set_matching(it->cell, it->facet, it->old);
+  return ok;
+}
+
+// One compound split at node x: x-p admissible, x-q compound (paper §5.3).  The sweep is
+// first tried on the unrefined one-ring; only if it works is the ring refined (its regular
+// fan edges split at their midpoints) and the sweep redone through the new vertices, so
+// that a failed attempt leaves the mesh as it was.
+inline bool try_compound_split(Tetrahedral_mesh& m, Vertex_cell_index& index, int x, int p, int q,
+                               const std::set<int>& singular_neighbours)
+{
+  auto regular_neighbour = [&](int v) { return v == p || v == q || !singular_neighbours.count(v); };
+  std::vector<int> path = link_path(m, index, x, p, q, regular_neighbour);
+  if(path.empty()) return false;
+  // dry run on the unrefined ring
+  {
+    std::vector<std::pair<std::pair<int, int>, G::Element> > before;
+    for(int c : index.cells_of(x))
+      for(int i = 0; i < 4; ++i) before.push_back({{c, i}, m.matchings[c][i]});
+    if(!sweep_fan(m, index, x, path)) return false;
+    for(auto it = before.rbegin(); it != before.rend(); ++it) m.set_matching(it->first.first, it->first.second, it->second);
+  }
+  // refine the ring, then sweep through the new vertices
+  std::set<int> link;
+  for(int c : index.cells_of(x))
+    for(int v : m.cells[c])
+      if(v != x) link.insert(v);
+  std::set<int> fresh;
+  for(int y : link)
+  {
+    if(y == p || y == q || singular_neighbours.count(y)) continue;
+    if(index.cell_with_edge(m, x, y) < 0) continue;
+    const int mid = split_edge(m, x, y, &index);
+    if(mid >= 0) fresh.insert(mid);
+  }
+  std::vector<int> refined = link_path(m, index, x, p, q, [&](int v) { return v == p || v == q || fresh.count(v) > 0; });
+  if(!refined.empty() && sweep_fan(m, index, x, refined)) return true;
+  // the refined ring did not work: the unrefined sweep did (its vertices are still there)
+  path = link_path(m, index, x, p, q, regular_neighbour);
+  return !path.empty() && sweep_fan(m, index, x, path);
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE void apply_facet_transformation(Tetrahedral_mesh& m, int c, int i, Octahedral_group::Element Q)
+{
+  m.set_matching(c, i, Octahedral_group::product(Q, m.matchings[c][i]));
+}
+
+CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m)
+{
+  using namespace internal;
+  std::size_t total = 0;
+  for(int pass = 0; pass < 10000; ++pass)
+  {
+    const Singularity_graph g = compute_singularity_graph(m);
+    if(g.zigzags.empty()) break;
+    std::size_t applied = 0;
+    for(const Zigzag& z : g.zigzags)
+    {
+      const int c = z.cell, i = z.facet, p = z.path[0], x = z.path[1], q = z.path[2];
+      // earlier operations of this pass may have changed it
+      const G::Element X = edge_type(m, p, x, c);
+      if(X == G::identity || X != edge_type(m, x, q, c)) continue;
+      const bool ccw = facet_has_directed_edge(m, c, i, p, x);
+      const G::Element Q = ccw ? G::inverse(X) : X;
+      const int before = singular_edges_of_facet(m, c, i);
+      apply_facet_transformation(m, c, i, Q);
+      const int after = singular_edges_of_facet(m, c, i);
+      CGAL_assertion_msg(after < before, "a zigzag removal must lower the number of singular edges");
+      if(after >= before)
+      {
+        apply_facet_transformation(m, c, i, G::inverse(Q));
+        continue;
+      }
+      ++applied;
+    }
+    total += applied;
+    if(applied == 0) break;
+  }
+  return total;
+}
+
+namespace internal {
+
+inline std::string compound_edge_list(const Singularity_graph& g)
+{
+  std::ostringstream s;
+  std::size_t n = 0;
+  for(const Singular_edge& e : g.edges)
+    if(e.compound)
+    {
+      if(n < 8) s << " (" << e.vertices[0] << ", " << e.vertices[1] << ")";
+      ++n;
+    }
+  if(n > 8) s << " ...";
+  return std::to_string(n) + " compound edges:" + s.str();
+}
+
+// the inadmissible surface edges (compound or fold) among the three edges of boundary facet (c, i)
+inline int bad_surface_edges_of_facet(const Tetrahedral_mesh& m, int c, int i)
+{
+  const std::array<int, 3> f = m.facet(c, i);
+  int n = 0;
+  for(int k = 0; k < 3; ++k)
+  {
+    Singular_edge e;
+    if(classify_edge(m, std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), c, e))
+      n += e.compound || e.fold;
+  }
+  return n;
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& m)
+{
+  using namespace internal;
+  std::size_t changes = 0;
+  for(int pass = 0; pass < 1000; ++pass)
+  {
+    const Singularity_graph g = compute_singularity_graph(m);
+    std::size_t done = 0;
+    for(const Singular_edge& e : g.edges)
+    {
+      if(!e.surface || !(e.compound || e.fold)) continue;
+      const auto& facets = e.boundary_facets;
+      bool improved = false;
+      for(int f = 0; f < 2 && !improved; ++f)
+      {
+        const int c = facets[f][0], i = facets[f][1];
+        const int current = bad_surface_edges_of_facet(m, c, i);
+        if(current == 0) continue;
+        // the ghost transition that lowers the count most; ties: the parameter normal
+        // axis closest to the facet normal, then the smallest element
+        const Eigen::Vector3d normal = facet_normal_vector(m, c, i).normalized();
+        int best = current;
+        double best_angle = 1e300;
+        G::Element best_q = 0;
+        const G::Element old = m.matchings[c][i];
+        for(int q = 1; q < G::order; ++q)
+        {
+          m.set_matching(c, i, G::product(G::Element(q), old));
+          const int n = bad_surface_edges_of_facet(m, c, i);
+          const std::pair<int, int> ax = m.parameter_normal_axis(c, i);
+          const double angle = std::acos((std::max)(-1., (std::min)(1., ax.second * m.frames[c].col(ax.first).dot(normal))));
+          if(n < best || (n == best && n < current && angle < best_angle))
+          {
+            best = n;
+            best_angle = angle;
+            best_q = G::Element(q);
+          }
+        }
+        m.set_matching(c, i, old);
+        if(best < current)
+        {
+          apply_facet_transformation(m, c, i, best_q);
+          improved = true;
+        }
+      }
+      if(improved) ++done;
+    }
+    changes += done;
+    if(done == 0) break;
+  }
+  return changes;
+}
+
+CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& m, long* cells_added)
+{
+  using namespace internal;
+  const std::size_t cells_before = m.cells.size();
+  std::size_t splits = 0;
+  for(int pass = 0; pass < 100000; ++pass)
+  {
+    const Singularity_graph g = compute_singularity_graph(m);
+    std::vector<int> compound;
+    for(std::size_t e = 0; e < g.edges.size(); ++e)
+      if(g.edges[e].compound) compound.push_back(int(e));
+    if(compound.empty()) break;
+    std::map<int, std::vector<int> > incident;
+    for(std::size_t e = 0; e < g.edges.size(); ++e)
+      for(int v : g.edges[e].vertices) incident[v].push_back(int(e));
+    Vertex_cell_index index(m);
+    std::set<int> touched; // vertices near an earlier split of this pass: the graph is stale there
+    std::size_t done = 0;
+    for(int ce : compound)
+    {
+      const Singular_edge& e = g.edges[ce];
+      bool split = false;
+      for(int side = 0; side < 2 && !split; ++side)
+      {
+        const int x = e.vertices[side], q = e.vertices[1 - side];
+        if(touched.count(x) || touched.count(q)) continue;
+        std::set<int> singular_neighbours;
+        for(int k : incident[x])
+          singular_neighbours.insert(g.edges[k].vertices[0] == x ? g.edges[k].vertices[1] : g.edges[k].vertices[0]);
+        for(int a : incident[x])
+        {
+          if(a == ce || !g.edges[a].admissible) continue;
+          const int p = g.edges[a].vertices[0] == x ? g.edges[a].vertices[1] : g.edges[a].vertices[0];
+          if(touched.count(p)) continue;
+          std::set<int> others = singular_neighbours;
+          others.erase(p);
+          others.erase(q);
+          if(try_compound_split(m, index, x, p, q, others))
+          {
+            split = true;
+            // the region of this split is stale in `g` for the rest of the pass
+            for(int c : index.cells_of(x))
+              for(int v : m.cells[c]) touched.insert(v);
+            touched.insert(p);
+            touched.insert(q);
+            break;
+          }
+        }
+      }
+      if(split) ++done;
+    }
+    splits += done;
+    if(done > 0)
+    {
+      // every split turns one compound edge admissible: the count must go down
+      std::size_t left = 0;
+      for(const Singular_edge& e2 : compute_singularity_graph(m).edges) left += e2.compound;
+      CGAL_assertion(left < compound.size());
+      if(left >= compound.size()) done = 0;
+    }
+    if(done == 0) break; // what is left cannot be split here
+  }
+  if(cells_added) *cells_added = long(m.cells.size() - cells_before);
+  return splits;
+}
+
+CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& m)
+{
+  double mx = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      const int n = m.neighbors[c][i];
+      if(n <= int(c)) continue;
+      const Eigen::Matrix3d E = (m.frames[c] * Octahedral_group::to_matrix3d(m.matchings[c][i])).transpose() * m.frames[n];
+      mx = (std::max)(mx, std::acos((std::max)(-1., (std::min)(1., 0.5 * (E.trace() - 1)))) * 180. / CGAL_PI);
+    }
+  return mx;
+}
+
+CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& m, const Correction_options& o)
+{
+  using namespace internal;
+  const std::size_t n = m.cells.size();
+  CGAL_precondition(m.frames.size() == n && m.matchings.size() == n && m.normal_axes.size() == n);
+  // weights: area / centroid distance, as for the field
+  std::vector<Eigen::Vector3d> centroid(n);
+  for(std::size_t c = 0; c < n; ++c)
+  {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for(int v : m.cells[c]) s += point_vector(m.points[v]);
+    centroid[c] = s / 4.;
+  }
+  std::vector<std::array<double, 4> > w(n, {{0, 0, 0, 0}});
+  // boundary data per cell: sum over its boundary facets of lambda n a^T and lambda a a^T
+  std::vector<Eigen::Matrix3d> bNa(n, Eigen::Matrix3d::Zero()), bAA(n, Eigen::Matrix3d::Zero());
+  std::vector<int> single_axis(n, -1); // the one boundary constraint of a cell, if it has one
+  std::vector<Eigen::Vector3d> single_normal(n), single_a(n);
+  std::vector<Eigen::Matrix<double, 3, 3> > rows_rhs(n, Eigen::Matrix3d::Zero()); // b for the 3 row systems
+  for(std::size_t c = 0; c < n; ++c)
+  {
+    int nb = 0;
+    for(int i = 0; i < 4; ++i)
+    {
+      const Eigen::Vector3d nv = facet_normal_vector(m, int(c), i);
+      const double area = 0.5 * nv.norm();
+      const int t = m.neighbors[c][i];
+      if(t >= 0)
+        w[c][i] = area / (std::max)((centroid[c] - centroid[t]).norm(), 1e-300);
+      else
+      {
+        const std::pair<int, int> ax = m.parameter_normal_axis(int(c), i);
+        const Eigen::Vector3d a = double(ax.second) * Eigen::Vector3d::Unit(ax.first);
+        const Eigen::Vector3d normal = nv.normalized();
+        const double lambda = o.boundary_weight * area / (std::max)((centroid[c] - point_vector(m.points[m.facet(int(c), i)[0]])).norm(), 1e-300);
+        bNa[c] += lambda * normal * a.transpose();
+        bAA[c] += lambda * a * a.transpose();
+        ++nb;
+        single_axis[c] = nb == 1 ? i : -2;
+        single_normal[c] = normal;
+        single_a[c] = a;
+      }
+    }
+  }
+  // (1) linear least squares: the rows r_d of every F_t solve one SPD system
+  //     A_tt = sum w I + bAA, A_ts = -w R_st^T; right-hand side (bNa row d)^T
+  typedef Eigen::Matrix<double, 3, 1> V3;
+  auto apply = [&](const std::vector<V3>& x, std::vector<V3>& y) {
+    parallel_for_each_index(n, [&](std::size_t t) {
+      V3 r = bAA[t] * x[t];
+      for(int i = 0; i < 4; ++i)
+      {
+        const int s = m.neighbors[t][i];
+        if(s < 0) continue;
+        // R_st = matching from s to t = inverse of matchings[t][i]
+        const Eigen::Matrix3d Rts = Octahedral_group::to_matrix3d(m.matchings[t][i]);
+        r += w[t][i] * (x[t] - Rts * x[s]); // R_st^T = R_ts
+      }
+      y[t] = r;
+    });
+  };
+  for(int d = 0; d < 3; ++d)
+  {
+    std::vector<V3> x(n), b(n), r(n), z(n), p(n), Ap(n);
+    std::vector<double> diag(n);
+    for(std::size_t t = 0; t < n; ++t)
+    {
+      x[t] = m.frames[t].row(d).transpose();
+      b[t] = bNa[t].row(d).transpose();
+      diag[t] = w[t][0] + w[t][1] + w[t][2] + w[t][3] + bAA[t].trace() / 3. + 1e-300;
+    }
+    apply(x, Ap);
+    for(std::size_t t = 0; t < n; ++t) { r[t] = b[t] - Ap[t]; z[t] = r[t] / diag[t]; p[t] = z[t]; }
+    auto dot = [&](const std::vector<V3>& u, const std::vector<V3>& v) {
+      return deterministic_sum(n, [&](std::size_t t) { return u[t].dot(v[t]); });
+    };
+    double rz = dot(r, z);
+    const double bn = std::sqrt(dot(b, b)) + 1e-300;
+    for(int it = 0; it < 2000 && std::sqrt(dot(r, r)) > 1e-6 * bn; ++it)
+    {
+      apply(p, Ap);
+      const double pAp = dot(p, Ap);
+      if(!(pAp > 0)) break;
+      const double alpha = rz / pAp;
+      parallel_for_each_index(n, [&](std::size_t t) { x[t] += alpha * p[t]; r[t] -= alpha * Ap[t]; z[t] = r[t] / diag[t]; });
+      const double rz_new = dot(r, z);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      parallel_for_each_index(n, [&](std::size_t t) { p[t] = z[t] + beta * p[t]; });
+    }
+    for(std::size_t t = 0; t < n; ++t) m.frames[t].row(d) = x[t].transpose();
+  }
+  for(std::size_t t = 0; t < n; ++t) m.frames[t] = polar_rotation(m.frames[t]);
+  // (2) Gauss-Seidel on SO(3): each frame maximises tr(F^T M), M the weighted sum of the
+  //     matched neighbour frames F_s R_st plus the boundary terms; a single boundary facet
+  //     is kept exact (F a = n, the best rotation about n)
+  for(int sweep = 0; sweep < o.resmoothing_iterations; ++sweep)
+    for(std::size_t t = 0; t < n; ++t)
+    {
+      Eigen::Matrix3d M = bNa[t];
+      for(int i = 0; i < 4; ++i)
+      {
+        const int s = m.neighbors[t][i];
+        if(s < 0) continue;
+        const Eigen::Matrix3d Rst = Octahedral_group::to_matrix3d(Octahedral_group::inverse(m.matchings[t][i]));
+        M += w[t][i] * m.frames[s] * Rst;
+      }
+      if(single_axis[t] >= 0)
+      {
+        // F a = n: start from any such frame F0 and turn it about n
+        const Eigen::Vector3d nn = single_normal[t], a = single_a[t];
+        const Eigen::Matrix3d F0 = Eigen::Quaterniond::FromTwoVectors(a, nn).toRotationMatrix();
+        const Eigen::Matrix3d K = M * F0.transpose();
+        Eigen::Matrix3d S;
+        S << 0, -nn.z(), nn.y(), nn.z(), 0, -nn.x(), -nn.y(), nn.x(), 0;
+        const double cc = K.trace() - nn.dot(K * nn), ss = (S.cwiseProduct(K)).sum();
+        const double phi = std::atan2(ss, cc);
+        m.frames[t] = Eigen::AngleAxisd(phi, nn).toRotationMatrix() * F0;
+      }
+      else
+        m.frames[t] = polar_rotation(M);
+    }
+}
+
+CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, const Correction_options& o,
+                                                       Correction_info* info_ptr)
+{
+  Correction_info local;
+  Correction_info& info = info_ptr ? *info_ptr : local;
+  CGAL::Real_timer timer;
+  timer.start();
+  info.before = compute_singularity_graph(m).counts();
+  info.matched_angle_before = max_matched_angle(m);
+  // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
+  // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
+  // boundary facet may fix: alternate until nothing changes
+  for(int round = 0; round < 50; ++round)
+  {
+    std::size_t changed = 0;
+    if(o.remove_zigzags)
+    {
+      const std::size_t z = remove_zigzags(m);
+      info.zigzag_removals += long(z);
+      changed += z;
+    }
+    if(o.split_compounds)
+    {
+      long added = 0;
+      const std::size_t k = split_compound_edges(m, &added);
+      info.compound_splits += long(k);
+      info.cells_added += added;
+      const std::size_t l = relabel_boundary_facets(m);
+      info.surface_relabels += long(l);
+      changed += k + l;
+    }
+    if(changed == 0) break;
+  }
+  {
+    const Singularity_graph g = compute_singularity_graph(m);
+    const Singularity_counts c = g.counts();
+    if(o.split_compounds && c.compound > 0)
+      throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
+                  " are left (compound loops, or nodes where no split applies)");
+  }
+  info.matched_angle_after_correction = max_matched_angle(m);
+  info.seconds_fix = timer.time();
+  timer.reset();
+  if(o.resmooth) resmooth_frames(m, o);
+  info.matched_angle_after_resmoothing = max_matched_angle(m);
+  info.seconds_resmoothing = timer.time();
+  Singularity_graph g = compute_singularity_graph(m);
+  info.after = g.counts();
+  return g;
+}
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#endif // CGAL_HEXAHEDRAL_MESHING_INTERNAL_SINGULARITY_CORRECTION_IMPL_H

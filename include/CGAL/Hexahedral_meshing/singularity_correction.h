@@ -1,0 +1,117 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Stage 3, the contribution of the paper (§5; DESIGN.md §6.2-§6.4): the inadmissible parts
+// of the singularity graph are corrected by changing matchings -- zigzag removal, compound
+// split by local refinement -- and the frames are re-smoothed with the corrected matchings
+// fixed.
+
+#ifndef CGAL_HEXAHEDRAL_MESHING_SINGULARITY_CORRECTION_H
+#define CGAL_HEXAHEDRAL_MESHING_SINGULARITY_CORRECTION_H
+
+#include <CGAL/Hexahedral_meshing/internal/config.h>
+#include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
+#include <CGAL/Hexahedral_meshing/Report.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
+
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the atomic operation (DESIGN.md §6.2): replaces the matching `R` of facet i of cell c by
+/// `Q R` (on the neighbour, `R^-1 Q^-1`).  The types of the facet's three edges -- oriented
+/// counter-clockwise about c -> neighbour, i.e. in the order of `Tetrahedral_mesh::facet()`,
+/// and expressed in c -- are multiplied on the left by Q; no other edge changes.  On a
+/// boundary facet the matching is that into the facet's ghost cell, and the operation
+/// changes the facet's surface edges the same way.
+CGAL_HM_INLINE void apply_facet_transformation(Tetrahedral_mesh& mesh, int c, int i, Octahedral_group::Element Q);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Options of `correct_singularities()`.
+struct Correction_options
+{
+  bool remove_zigzags = true;
+  bool split_compounds = true;
+  /// re-smooth the frames with the corrected matchings fixed (§6.4)
+  bool resmooth = true;
+  /// Gauss-Seidel sweeps of the re-smoothing on rotations
+  int resmoothing_iterations = 10;
+  /// weight of the boundary alignment in the re-smoothing
+  double boundary_weight = 100.;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// What `correct_singularities()` did.
+struct Correction_info
+{
+  Singularity_counts before, after;
+  long zigzag_removals = 0, compound_splits = 0, cells_added = 0;
+  /// boundary facets given a new ghost transition to make their surface edges admissible
+  long surface_relabels = 0;
+  /// largest angle (degrees) between matched frames of neighbours: before the correction,
+  /// after it (frames unchanged, matchings changed), after the re-smoothing
+  double matched_angle_before = 0, matched_angle_after_correction = 0, matched_angle_after_resmoothing = 0;
+  double seconds_fix = 0, seconds_resmoothing = 0;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// removes zigzags until none is left: for a zigzag p -> x -> q of type X in a facet, the
+/// facet's matching is multiplied by X^-1 (read counter-clockwise), which makes p-x and
+/// x-q regular and gives q-p the type X^-1 Y.  Every step lowers the number of singular
+/// edges (asserted).  Returns the number of operations.
+CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// splits compound edges (§5.3): at an end node x of a compound polyline with an
+/// admissible edge p-x, the one-ring of x is refined (its fan edges split at their
+/// midpoints), a path p y'_1 ... y'_n q is taken through the new vertices to the next
+/// vertex q of the compound edge, and the matchings of the fan triangles x y'_j y'_j+1 are
+/// changed so that x-p becomes regular, the path carries the type of p-x and x-q becomes
+/// admissible.  Repeats while splits apply (a compound loop without end node, or a node
+/// where no admissible edge makes x-q admissible, is left for the caller).  Returns the
+/// number of splits; `cells_added`, if given, receives the number of cells the refinement
+/// added.
+CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& mesh, long* cells_added = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// gives boundary facets a new ghost transition (the atomic operation on a boundary facet)
+/// where that lowers the number of inadmissible surface edges (compound or fold) among the
+/// facet's three edges, the parameter normal axis closest to the facet normal among equal
+/// choices.  Every change lowers the count, so the loop ends.  Returns the changes.
+CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// re-smooths `mesh.frames` with the matchings fixed (§5.4): the linear least-squares
+/// frames (unconstrained 3x3, sum_f w ||F_t - F_s R_st||^2 plus boundary alignment of the
+/// parameter normal axes, three right-hand sides of one sparse SPD system), then
+/// Gauss-Seidel sweeps on SO(3) (each cell the polar projection of its neighbours'
+/// matched frames, its boundary axes exact).
+CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& mesh, const Correction_options& options = Correction_options());
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the largest angle (degrees) between the matched frames `F_s R_st` and `F_t` of
+/// neighbouring cells
+CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// runs zigzag removal, compound split, surface relabelling and re-smoothing (as the
+/// options say) on a mesh with frames and matchings (`compute_matchings()`), and returns
+/// the corrected graph.  Throws `Error(CORRECTION_FAILED)`, naming the edges, if compound
+/// edges are left (a compound loop without end node cannot be split).
+CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& mesh,
+                                                       const Correction_options& options = Correction_options(),
+                                                       Correction_info* info = nullptr);
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#if !defined(CGAL_HEXAHEDRAL_MESHING_SEPARATE_COMPILATION) || \
+    defined(CGAL_HEXAHEDRAL_MESHING_COMPILE_SINGULARITY_CORRECTION)
+#include <CGAL/Hexahedral_meshing/internal/singularity_correction_impl.h>
+#endif
+
+#endif // CGAL_HEXAHEDRAL_MESHING_SINGULARITY_CORRECTION_H

@@ -1,0 +1,326 @@
+// Tests of the singularity correction (issue 4): the atomic operation as a property,
+// hand-built configurations (a zigzag staircase, two crossing sheets that make a compound
+// edge, a compound loop that cannot be split), the corrected models, operation counts.
+
+#include "test_support.h"
+
+#include <CGAL/Hexahedral_meshing/singularity_correction.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/frame_field.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+
+#include <Eigen/Geometry>
+
+#include <map>
+#include <random>
+
+namespace HM = CGAL::Hexahedral_meshing;
+typedef HM::Octahedral_group G;
+typedef HM::Point_3 Point_3;
+
+static const std::string data_dir = HM_DATA_DIR;
+
+static Eigen::Matrix3d random_rotation(std::mt19937& rng)
+{
+  std::normal_distribution<double> n(0, 1);
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+// the Kuhn subdivision of [0,n]^3 (6 tets per unit cube), identity frames and matchings
+static HM::Tetrahedral_mesh kuhn_cube(int n)
+{
+  HM::Tetrahedral_mesh m;
+  auto id = [n](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      for(int k = 0; k <= n; ++k) m.points.emplace_back(i, j, k);
+  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(int k = 0; k < n; ++k)
+        for(const auto& p : perms)
+        {
+          int c[3] = {i, j, k};
+          std::array<int, 4> t;
+          t[0] = id(c[0], c[1], c[2]);
+          for(int s = 0; s < 3; ++s) { c[p[s]] += 1; t[s + 1] = id(c[0], c[1], c[2]); }
+          m.cells.push_back(t);
+        }
+  HM::prepare_tetrahedral_mesh(m);
+  m.frames.assign(m.cells.size(), Eigen::Matrix3d::Identity());
+  HM::compute_matchings(m);
+  return m;
+}
+
+// the interior facets lying in the plane coordinate `axis` = `value` whose centroid passes
+// `inside`, each seen from its cell on the lower side
+template <typename Inside>
+static std::vector<std::pair<int, int> > plane_facets(const HM::Tetrahedral_mesh& m, int axis, double value, Inside inside)
+{
+  std::vector<std::pair<int, int> > out;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      if(m.neighbors[c][i] < 0) continue;
+      const std::array<int, 3> f = m.facet(int(c), i);
+      bool on = true;
+      double centroid[3] = {0, 0, 0};
+      for(int v : f)
+      {
+        on = on && m.points[v][axis] == value;
+        for(int d = 0; d < 3; ++d) centroid[d] += m.points[v][d] / 3;
+      }
+      if(!on || m.points[m.cells[c][i]][axis] > value) continue; // the opposite vertex below
+      if(inside(centroid)) out.push_back({int(c), i});
+    }
+  return out;
+}
+
+static std::map<std::pair<int, int>, G::Element> all_edge_types(const HM::Tetrahedral_mesh& m)
+{
+  std::map<std::pair<int, int>, G::Element> t;
+  static const int ce[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(const auto& e : ce)
+    {
+      int a = m.cells[c][e[0]], b = m.cells[c][e[1]];
+      if(a > b) std::swap(a, b);
+      if(!t.count({a, b})) t[{a, b}] = HM::edge_type(m, a, b, int(c));
+    }
+  return t;
+}
+
+// ------------------------------------------------------------ the atomic operation
+static void test_atomic_operation()
+{
+  HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::make_cube_surface(), HM::parameters::tet_size(0.2));
+  std::mt19937 rng(17);
+  m.frames.resize(m.cells.size());
+  for(auto& F : m.frames) F = random_rotation(rng);
+  HM::compute_matchings(m);
+  // random matchings too: the property must hold whatever they are
+  std::uniform_int_distribution<int> g24(0, 23);
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0 || m.neighbors[c][i] > int(c)) m.set_matching(int(c), i, G::Element(g24(rng)));
+  int bad_facet_edges = 0, bad_other_edges = 0, trials = 0, boundary_trials = 0;
+  for(int trial = 0; trial < 60; ++trial)
+  {
+    std::uniform_int_distribution<int> pc(0, int(m.cells.size()) - 1), pf(0, 3);
+    int c = pc(rng), i = pf(rng);
+    if(trial % 3 == 0) // make sure boundary facets are tried
+      for(int k = 0; k < 4; ++k)
+        if(m.neighbors[c][k] < 0) i = k;
+    const G::Element Q = G::Element(1 + g24(rng) % 23);
+    const auto before = all_edge_types(m);
+    const std::array<int, 3> f = m.facet(c, i);
+    G::Element facet_before[3];
+    for(int k = 0; k < 3; ++k) facet_before[k] = HM::edge_type(m, f[k], f[(k + 1) % 3], c);
+    HM::apply_facet_transformation(m, c, i, Q);
+    for(int k = 0; k < 3; ++k)
+      if(HM::edge_type(m, f[k], f[(k + 1) % 3], c) != G::product(Q, facet_before[k])) ++bad_facet_edges;
+    const auto after = all_edge_types(m);
+    for(const auto& e : before)
+    {
+      bool in_facet = false;
+      for(int k = 0; k < 3; ++k)
+        if(std::minmax(f[k], f[(k + 1) % 3]) == std::minmax(e.first.first, e.first.second)) in_facet = true;
+      if(!in_facet && after.at(e.first) != e.second) ++bad_other_edges;
+    }
+    ++trials;
+    boundary_trials += m.neighbors[c][i] < 0;
+  }
+  HM_CHECK_EQ(bad_facet_edges, 0);
+  HM_CHECK_EQ(bad_other_edges, 0);
+  HM_CHECK(boundary_trials > 5 && trials - boundary_trials > 5);
+}
+
+static bool all_cells_positive(const HM::Tetrahedral_mesh& m)
+{
+  for(const auto& t : m.cells)
+    if(CGAL::orientation(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) != CGAL::POSITIVE) return false;
+  return true;
+}
+
+// ------------------------------------------------------------ hand-built configurations
+static void test_zigzag_staircase()
+{
+  // a sheet of quarter turns on the plane z = 2 over an L of three unit squares of a 6x6
+  // grid: its boundary is a simple singular loop along grid lines; at its convex corners
+  // two boundary edges lie in one triangle -- zigzags, straightened onto the diagonals
+  HM::Tetrahedral_mesh m = kuhn_cube(6);
+  const auto sheet = plane_facets(m, 2, 3., [](const double* c) {
+    const int i = int(std::floor(c[0])), j = int(std::floor(c[1]));
+    return (i == 2 && j == 2) || (i == 3 && j == 2) || (i == 2 && j == 3);
+  });
+  HM_CHECK_EQ(sheet.size(), std::size_t(6));
+  const G::Element Q = G::rotation_about_axis(2, 1);
+  for(const auto& f : sheet) HM::apply_facet_transformation(m, f.first, f.second, Q);
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  // (the cube's own sharp edges are surface singular edges: not part of this)
+  std::size_t interior_before = 0;
+  for(const HM::Singular_edge& e : before.edges)
+    if(!e.surface)
+    {
+      ++interior_before;
+      for(int v : e.vertices) HM_CHECK_EQ(m.points[v].z(), 3.); // the loop, in the plane
+    }
+  HM_CHECK_EQ(interior_before, std::size_t(8)); // the perimeter of the L
+  HM_CHECK(before.counts().zigzag_inner > 0);
+  HM_CHECK_EQ(before.counts().compound, 0L);
+  // one removal by hand: the zigzag p -> x -> q of type X is straightened onto p-q, which
+  // gets X^-1 Y (Y its old type)
+  {
+    HM::Tetrahedral_mesh t = m;
+    const HM::Zigzag& z = before.zigzags.front();
+    const int p = z.path[0], x = z.path[1], q = z.path[2], c = z.cell;
+    const G::Element X = HM::edge_type(t, p, x, c), Y = HM::edge_type(t, q, p, c);
+    HM_CHECK(X != G::identity && X == HM::edge_type(t, x, q, c));
+    const std::array<int, 3> f = t.facet(c, z.facet);
+    const bool ccw = (f[0] == p && f[1] == x) || (f[1] == p && f[2] == x) || (f[2] == p && f[0] == x);
+    HM::apply_facet_transformation(t, c, z.facet, ccw ? G::inverse(X) : X);
+    HM_CHECK_EQ(int(HM::edge_type(t, p, x, c)), 0);
+    HM_CHECK_EQ(int(HM::edge_type(t, x, q, c)), 0);
+    // read counter-clockwise, q -> p changes by the same element X^-1
+    if(ccw) HM_CHECK_EQ(int(HM::edge_type(t, q, p, c)), int(G::product(G::inverse(X), Y)));
+    else HM_CHECK_EQ(int(HM::edge_type(t, p, q, c)), int(G::product(X, G::inverse(Y))));
+  }
+  const std::size_t ops = HM::remove_zigzags(m);
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM_CHECK_EQ(after.counts().zigzag_inner + after.counts().zigzag_surface, 0L);
+  HM_CHECK(ops > 0 && ops <= interior_before); // every step removes at least one singular edge
+  // the loop bounded a disc of facets in a regular field: cutting its corners one zigzag
+  // after the other removes it entirely; the cube's sharp edges are untouched
+  std::size_t interior_after = 0;
+  for(const HM::Singular_edge& e : after.edges) interior_after += !e.surface;
+  HM_CHECK_EQ(interior_after, std::size_t(0));
+  HM_CHECK_EQ(after.edges.size(), before.edges.size() - interior_before);
+}
+
+static void test_crossing_sheets()
+{
+  // quarter turns about z on z = 2 (x < 2) and about x on x = 2 (z < 2): along the line
+  // x = z = 2 both boundaries meet, the edges there get a body-diagonal (compound) type;
+  // the compound polyline ends at nodes with admissible edges, so it can be split
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  const auto a = plane_facets(m, 2, 2., [](const double* c) { return c[0] > 0 && c[0] < 2 && c[1] > 1 && c[1] < 3; });
+  const auto b = plane_facets(m, 0, 2., [](const double* c) { return c[2] > 0 && c[2] < 2 && c[1] > 1 && c[1] < 3; });
+  for(const auto& f : a) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(2, 1));
+  for(const auto& f : b) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(0, 1));
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  const long compound_before = before.counts().compound;
+  HM_CHECK(compound_before > 0);
+  const std::size_t cells_before = m.cells.size();
+  HM::Correction_options o;
+  o.resmooth = false; // frames are not part of this configuration
+  HM::Correction_info info;
+  const HM::Singularity_graph after = HM::correct_singularities(m, o, &info);
+  HM_CHECK_EQ(after.counts().compound, 0L);
+  HM_CHECK_EQ(after.counts().zigzag_inner + after.counts().zigzag_surface, 0L);
+  HM_CHECK(info.compound_splits > 0 && info.compound_splits <= compound_before);
+  HM_CHECK_EQ(long(m.cells.size() - cells_before), info.cells_added);
+  HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
+  HM_CHECK(all_cells_positive(m));
+  // the singularities did not vanish: admissible lines are left
+  HM_CHECK(!after.edges.empty());
+}
+
+static void test_compound_loop()
+{
+  // two sheets on the same square: its boundary loop carries Rx * Rz, a body-diagonal
+  // rotation, and has no node: it cannot be split; the correction must say so, not loop
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  const auto s = plane_facets(m, 2, 2., [](const double* c) { return c[0] > 1 && c[0] < 3 && c[1] > 1 && c[1] < 3; });
+  const G::Element Q = G::product(G::rotation_about_axis(0, 1), G::rotation_about_axis(2, 1));
+  HM_CHECK_EQ(int(G::class_of(Q)), int(G::BODY_DIAGONAL_TURN));
+  for(const auto& f : s) HM::apply_facet_transformation(m, f.first, f.second, Q);
+  HM_CHECK(HM::compute_singularity_graph(m).counts().compound > 0);
+  HM::Correction_options o;
+  o.resmooth = false;
+  HM_CHECK_THROWS(HM::correct_singularities(m, o), HM::CORRECTION_FAILED);
+}
+
+// ------------------------------------------------------------ models
+static void check_corrected(HM::Tetrahedral_mesh& m, const std::string& name)
+{
+  HM::refine_boundary_cells(m);
+  HM::compute_frame_field(m);
+  HM::compute_matchings(m);
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  HM::Correction_info info;
+  const HM::Singularity_graph after = HM::correct_singularities(m, HM::Correction_options(), &info);
+  const HM::Singularity_counts c = after.counts();
+  hm_test::report(c.compound == 0 && c.zigzag_inner + c.zigzag_surface == 0, "no compound edge or zigzag left",
+                  __FILE__, __LINE__, name);
+  HM_CHECK(all_cells_positive(m));
+  HM::Tetrahedral_mesh_check chk = HM::check_tetrahedral_mesh(m);
+  hm_test::report(chk.valid, "mesh still valid", __FILE__, __LINE__, name + ": " + chk.summary());
+  HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  // operation counts: a removal lowers the singular edges by one at least (plus what the
+  // splits add: one path per split); a split consumes a compound edge, and a removal can
+  // create at most one (q-p gets X^-1 Y)
+  HM_CHECK(info.zigzag_removals <= long(before.edges.size()) + info.cells_added);
+  HM_CHECK(info.compound_splits <= before.counts().compound + info.zigzag_removals);
+  // re-smoothing: frames are rotations, closer to their matchings than right after it
+  HM_CHECK(info.matched_angle_after_resmoothing <= info.matched_angle_after_correction + 1e-9);
+  for(const Eigen::Matrix3d& F : m.frames) HM_CHECK((F.transpose() * F - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+  std::cout << name << ": " << before.counts().compound << " compound, " << before.counts().zigzag_inner << "+"
+            << before.counts().zigzag_surface << " zigzags -> " << info.zigzag_removals << " removals, "
+            << info.compound_splits << " splits (+" << info.cells_added << " cells), " << info.surface_relabels
+            << " relabels; matched angle " << info.matched_angle_before << " -> " << info.matched_angle_after_correction
+            << " -> " << info.matched_angle_after_resmoothing << "; fix " << info.seconds_fix << " s, resmoothing "
+            << info.seconds_resmoothing << " s" << std::endl;
+}
+
+static void test_models()
+{
+  const struct { const char* name; double size; } shapes[] = {
+    {"cube", 0.1}, {"box-with-hole", 0.06}, {"cylinder", 0.05}, {"torus", 0.03}};
+  for(const auto& s : shapes)
+  {
+    HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::make_analytic_shape(s.name), HM::parameters::tet_size(s.size));
+    check_corrected(m, s.name);
+  }
+  for(const char* f : {"sphere", "fandisk"})
+  {
+    HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::IO::read_surface(data_dir + "/" + f + ".off"), HM::parameters::tet_size(0.03));
+    check_corrected(m, f);
+  }
+  // the elk (dirty input, repaired): the correction ends, with success or a clear error
+  {
+    HM::Tetrahedralization_options o;
+    o.repair_surface = true;
+    HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::IO::read_surface(data_dir + "/elk.off"), o);
+    HM::refine_boundary_cells(m);
+    HM::compute_frame_field(m);
+    HM::compute_matchings(m);
+    try
+    {
+      const HM::Singularity_graph g = HM::correct_singularities(m);
+      HM_CHECK_EQ(g.counts().compound, 0L);
+      std::cout << "elk: corrected" << std::endl;
+    }
+    catch(const HM::Error& e)
+    {
+      HM_CHECK_EQ(int(e.code()), int(HM::CORRECTION_FAILED));
+      HM_CHECK(std::string(e.what()).find("compound edges") != std::string::npos);
+      std::cout << "elk: " << e.what() << std::endl;
+    }
+    HM_CHECK(all_cells_positive(m));
+  }
+}
+
+int main()
+{
+  test_atomic_operation();
+  test_zigzag_staircase();
+  test_crossing_sheets();
+  test_compound_loop();
+  test_models();
+  return hm_test::finish("test_correction");
+}
