@@ -38,7 +38,8 @@ const char* usage =
   "                   default: data/fandisk.off\n"
   "  -o, --output P   output prefix (default: the input's name in the current directory);\n"
   "                   writes P.tets.mesh, P.singularities.vtk, P.hex.mesh, P.hex.vtk,\n"
-  "                   P.report.json\n"
+  "                   P.report.json (and P.map.vtk, the parametrized tets, after\n"
+  "                   --stop-after map or when the map fails)\n"
   "  --tet-size R     tet edge length relative to the bounding-box diagonal (default 0.03)\n"
   "  --hex-size R     hex edge length relative to the bounding-box diagonal (default 0.05)\n"
   "  --feature-angle D  sharp-edge threshold in degrees (default 60)\n"
@@ -197,6 +198,8 @@ int main(int argc, char** argv)
                                       {{&r.singularities_before, 0}, {&r.singularities_after, 1}});
     else if(r.completed >= HM::STAGE_SINGULARITIES)
       HM::IO::write_singularity_graph(prefix + ".singularities.vtk", r.tets, {{&r.singularities_before, 0}});
+    if(!r.map.parameters.empty() && (options.stop_after == HM::STAGE_MAP || r.code == HM::MAP_FAILED))
+      HM::IO::write_integer_grid_map(prefix + ".map.vtk", r.tets, r.map);
     if(!r.hexes.hexes.empty())
     {
       HM::IO::write_hex_mesh(prefix + ".hex.mesh", r.hexes);

@@ -34,3 +34,8 @@ add_executable(test_correction test_correction.cpp)
 target_link_libraries(test_correction PRIVATE CGAL_Hexahedral_meshing)
 target_compile_definitions(test_correction PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_test(NAME correction COMMAND test_correction WORKING_DIRECTORY ${HM_TEST_DIR})
+
+add_executable(test_map test_map.cpp)
+target_link_libraries(test_map PRIVATE CGAL_Hexahedral_meshing)
+target_compile_definitions(test_map PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_test(NAME map COMMAND test_map WORKING_DIRECTORY ${HM_TEST_DIR})

@@ -107,6 +107,23 @@ def main():
             stage = vtk.split("SCALARS stage int 1\nLOOKUP_TABLE default\n")[1].split()
             check("0" in stage and "1" in stage, "%s: the graph file has the graph before and after" % model)
 
+        # --- --stop-after map: the parametrized tets for viewing, map figures in the report
+        for model, ok in (("shape:cube", True), ("shape:box-with-hole", True)):
+            out = os.path.join(work, "map_" + model.replace(":", "_"))
+            r = run(hexmesh, [model, "-o", out, "--stop-after", "map", "--hex-size", "0.1", "--quiet"], work)
+            check(r.returncode == 0, "%s --stop-after map: exit %d: %s" % (model, r.returncode, r.stderr))
+            with open(out + ".report.json") as f:
+                rep = json.load(f)
+            mp = rep["map"]
+            check(mp is not None and mp["flipped_cells"] == 0 and mp["integer_variables"] > 0, "%s: map counts" % model)
+            check(rep["stages"][-1]["name"] == "map", "%s: last stage is map" % model)
+            with open(out + ".map.vtk") as f:
+                vtk = f.read()
+            ncells = int(vtk.split("CELL_TYPES ")[1].split()[0])
+            check(ncells == rep["tets"] and "VECTORS uvw double" in vtk, "%s: map.vtk has every tet and uvw" % model)
+            orient = vtk.split("SCALARS orientation int 1\nLOOKUP_TABLE default\n")[1].split("SCALARS")[0].split()
+            check(len(orient) == ncells and "-1" not in orient, "%s: no flipped cell in map.vtk" % model)
+
         # --- the full pipeline: stages not written yet say so, exit 3, report written
         r = run(hexmesh, ["shape:cube", "-o", prefix + "_full", "--tet-size", "0.1", "--quiet"], work)
         check(r.returncode == 3, "full pipeline: exit %d (3 expected while stages are missing)" % r.returncode)

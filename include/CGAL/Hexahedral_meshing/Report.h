@@ -38,6 +38,8 @@ struct Correction_counts
 struct Map_counts
 {
   long integer_variables = 0, flipped_cells = 0;
+  long cut_facets = 0, patches = 0, free_variables = 0, rounding_steps = 0;
+  double seconds = 0;
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -93,7 +95,12 @@ struct Report
                                           ", \"cells_added\": " + number(correction->cells_added) + "}"
                                       : "null");
     field(s, "map", map ? "{\"integer_variables\": " + number(map->integer_variables) +
-                            ", \"flipped_cells\": " + number(map->flipped_cells) + "}"
+                            ", \"flipped_cells\": " + number(map->flipped_cells) +
+                            ", \"cut_facets\": " + number(map->cut_facets) +
+                            ", \"patches\": " + number(map->patches) +
+                            ", \"free_variables\": " + number(map->free_variables) +
+                            ", \"rounding_steps\": " + number(map->rounding_steps) +
+                            ", \"seconds\": " + number(map->seconds) + "}"
                         : "null");
     field(s, "hexes", number(hexes));
     field(s, "hex_vertices", number(hex_vertices));

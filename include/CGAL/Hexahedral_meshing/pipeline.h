@@ -18,6 +18,7 @@
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
+#include <CGAL/Hexahedral_meshing/integer_grid_map.h>
 
 #include <functional>
 #include <string>
@@ -64,6 +65,8 @@ struct Pipeline_options
   Correction_options correction;
   /// target hex edge length, relative to the bounding-box diagonal
   double hex_size = 0.05;
+  /// options of the integer-grid map (its `hex_size` is set from the one above)
+  Map_options map;
   /// last stage to run
   Stage stop_after = STAGE_HEXES;
   /// worker threads for the parallel loops (1 = sequential; results do not depend on it)
@@ -86,6 +89,9 @@ struct Pipeline_result
   Singularity_graph singularities_before;
   /// and after it (the mesh holds the vertices of both: refinement appends vertices)
   Singularity_graph singularities_after;
+  /// the integer-grid map and its figures (filled by the map stage)
+  Integer_grid_map map;
+  Map_info map_info;
   Hex_mesh hexes;
   /// the last stage that completed, -1 if none
   int completed = -1;

@@ -183,8 +183,46 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
                    internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
     if(o.stop_after == STAGE_CORRECTION) return r;
 
-    // ---- the later stages are built by the next issues; say so rather than fake them
-    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_MAP) + "' is not implemented yet");
+    // ---- integer-grid map
+    timer.reset();
+    {
+      Map_options mo = o.map;
+      mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
+      if(mo.straighten_iterations > 0)
+        rep.details.emplace_back("map_straightening_moves",
+                                 double(straighten_singular_lines(r.tets, r.singularities_after,
+                                                                  mo.straighten_iterations)));
+      r.map = compute_integer_grid_map(r.tets, r.singularities_after, mo, &r.map_info);
+      const Map_info& mi = r.map_info;
+      rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
+                           mi.free_variables, mi.rounding_steps, mi.seconds};
+      rep.details.emplace_back("map_hex_size", mo.hex_size);
+      rep.details.emplace_back("map_vertex_copies", double(mi.vertex_copies));
+      rep.details.emplace_back("map_constraints", double(mi.constraints));
+      rep.details.emplace_back("map_redundant_constraints", double(mi.redundant_constraints));
+      rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
+      rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
+      rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
+      rep.details.emplace_back("map_energy_continuous", mi.energy_continuous);
+      rep.details.emplace_back("map_energy", mi.energy);
+      rep.details.emplace_back("map_parameter_volume", mi.parameter_volume);
+      rep.details.emplace_back("map_factor_seconds", mi.seconds_factor);
+      rep.details.emplace_back("map_rounding_seconds", mi.seconds_rounding);
+      if(mi.flipped_cells > 0)
+        throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
+                                  " cells are flipped in parameter space after rounding and stiffening "
+                                  "(try a smaller --hex-size or a finer --tet-size)");
+      finish_stage(STAGE_MAP, timer.time(),
+                   std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
+                     " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +
+                     std::to_string(mi.patches) + " patches, " + std::to_string(mi.flipped_cells) +
+                     " flipped cells, ~" + std::to_string(long(mi.parameter_volume + 0.5)) + " hexes' volume (" +
+                     mi.solver + ")");
+    }
+    if(o.stop_after == STAGE_MAP) return r;
+
+    // ---- hex extraction is built by the next issue; say so rather than fake it
+    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_HEXES) + "' is not implemented yet");
   }
   catch(const Error& e)
   {

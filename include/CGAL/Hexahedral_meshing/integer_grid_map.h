@@ -1,0 +1,167 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Stage 4 (paper §6; DESIGN.md §7): the corrected frame field becomes a seamless
+// integer-grid map.  Frames are re-expressed along a dual spanning tree, the mesh is cut
+// open into one ball, the transitions, boundary and singularity constraints are eliminated
+// by substitution, the energy is minimised with one sparse Cholesky factorisation, and the
+// integer variables are rounded greedily.
+#ifndef CGAL_HEXAHEDRAL_MESHING_INTEGER_GRID_MAP_H
+#define CGAL_HEXAHEDRAL_MESHING_INTEGER_GRID_MAP_H
+
+#include <CGAL/Hexahedral_meshing/internal/config.h>
+#include <CGAL/Hexahedral_meshing/parameters.h>
+#include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
+#include <CGAL/Hexahedral_meshing/singularity_graph.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Options of `compute_integer_grid_map()`.
+struct Map_options
+{
+  /// target hex edge length h in object space (absolute); 0 means 0.05 times the
+  /// bounding-box diagonal
+  double hex_size = 0;
+  /// round the integer variables (false: the continuous minimiser, for diagnostics)
+  bool round = true;
+  /// rounds of local stiffening against flipped cells after the rounding
+  int stiffening_rounds = 5;
+  /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
+  /// (0: none); `compute_integer_grid_map()` itself does not move vertices
+  int straighten_iterations = 20;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// A seamless integer-grid map on a tetrahedral mesh.  Parameters are expressed in the
+/// *aligned* frames `F_c P_c` (`alignment[c]` = P_c, chosen so that the facets of a dual
+/// spanning tree have identity matching).  Across facet i of cell c into its neighbour n:
+/// `f_n = R^T f_c + g` with `R = transitions[c][i]` and `g = translations[c][i]`.
+struct Integer_grid_map
+{
+  /// the target edge length h used
+  double hex_size = 0;
+  /// per cell: (u, v, w) at its four corners, in the order of `Tetrahedral_mesh::cells`
+  std::vector<std::array<Eigen::Vector3d, 4> > parameters;
+  /// per cell: the frame re-expression P_c of the tree alignment
+  std::vector<Octahedral_group::Element> alignment;
+  /// per cell and facet: the matching in aligned frames (identity on boundary facets)
+  std::vector<std::array<Octahedral_group::Element, 4> > transitions;
+  /// per cell and facet: the integer translation (zero on boundary facets)
+  std::vector<std::array<std::array<int, 3>, 4> > translations;
+  /// per cell and facet: part of the cut (the jump facets left by the ball growing)
+  std::vector<std::array<bool, 4> > cut;
+  /// per boundary facet: the parameter axis that is constant on it, in aligned coordinates
+  /// of its cell (-1 on interior facets)
+  std::vector<std::array<std::int8_t, 4> > boundary_axes;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Figures of `compute_integer_grid_map()`.
+struct Map_info
+{
+  long cut_facets = 0, patches = 0, vertex_copies = 0;
+  /// variables before elimination, constraint rows, rows found redundant and dropped,
+  /// free variables left (the size of the reduced system), of which integer
+  long variables = 0, constraints = 0, redundant_constraints = 0, free_variables = 0, integer_variables = 0;
+  /// integer constraints that elimination could not keep integral (expected 0)
+  long relaxed_integer_constraints = 0;
+  long rounding_steps = 0, stiffening_rounds = 0;
+  /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
+  /// exact predicate on the final parameters
+  long flipped_cells = 0, degenerate_cells = 0;
+  /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before
+  /// and after rounding
+  double energy_continuous = 0, energy = 0;
+  /// the parameter-space volume sum_t |det J_t| vol_t (about the number of hexes)
+  double parameter_volume = 0;
+  double seconds_cut = 0, seconds_elimination = 0, seconds_factor = 0, seconds_rounding = 0,
+         seconds_stiffening = 0, seconds = 0;
+  std::string solver;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// computes the integer-grid map of `mesh` (frames, matchings and normal axes as the
+/// correction leaves them) whose singularity graph is `graph`: every interior singular edge
+/// must be admissible (a rotation about a frame axis), which `correct_singularities()`
+/// ensures.  Throws `Error(MAP_FAILED)` if the system cannot be solved.  Deterministic.
+CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Singularity_graph& graph,
+                                                         const Map_options& options = Map_options(),
+                                                         Map_info* info = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the same with named parameters: `hex_size` (absolute edge length) and
+/// `number_of_iterations` (CGAL's; the stiffening rounds)
+template <typename NamedParameters>
+Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Singularity_graph& graph,
+                                          const NamedParameters& np, Map_info* info = nullptr)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Map_options o;
+  o.hex_size = choose_parameter(get_parameter(np, internal_np::hex_size), o.hex_size);
+  o.stiffening_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                                         o.stiffening_rounds);
+  return compute_integer_grid_map(mesh, graph, o, info);
+}
+
+/// \ingroup PkgHexahedralMeshingRef
+/// straightens the interior singular polylines before the map: a singular edge must map to
+/// a grid line (its transverse coordinates are integers), so a staircase of edges across
+/// the field's axis squeezes the cells beside it.  Every interior vertex of a polyline
+/// (two interior singular edges, not on the boundary, not a node) moves toward the
+/// midpoint of its two neighbours along the polyline, a move being kept only if every
+/// cell around the vertex stays positively oriented (exact predicate) and its shape does
+/// not fall below half of what it was.  Returns the number of moves kept.
+CGAL_HM_INLINE std::size_t straighten_singular_lines(Tetrahedral_mesh& mesh, const Singularity_graph& graph,
+                                                     int iterations = 20);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// What `check_integer_grid_map()` found; every count is 0 for a valid map.
+struct Map_check
+{
+  /// (facet, vertex) pairs where `f_n == R^T f_c + g` fails in double, or g is not integer
+  long transition_violations = 0;
+  /// boundary facet corners whose constrained coordinate is not one integer
+  long boundary_violations = 0;
+  /// interior singular edge endpoints whose transverse coordinates are not integers
+  long singular_violations = 0;
+  long flipped_cells = 0, degenerate_cells = 0;
+  bool valid() const
+  {
+    return transition_violations == 0 && boundary_violations == 0 && singular_violations == 0 &&
+           flipped_cells == 0 && degenerate_cells == 0;
+  }
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// checks a map exactly (floating-point equality, exact orientation in parameter space)
+CGAL_HM_INLINE Map_check check_integer_grid_map(const Tetrahedral_mesh& mesh, const Singularity_graph& graph,
+                                                const Integer_grid_map& map);
+
+namespace IO {
+/// \ingroup PkgHexahedralMeshingIO
+/// writes the parametrized tet mesh for viewing: an exploded VTK mesh (four points per
+/// cell) with point data `uvw` (the corner parameters) and cell data `orientation`
+/// (+1, 0, -1 in parameter space) and `cut_facets`
+CGAL_HM_INLINE void write_integer_grid_map(const std::string& filename, const Tetrahedral_mesh& mesh,
+                                           const Integer_grid_map& map);
+} // namespace IO
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#if !defined(CGAL_HEXAHEDRAL_MESHING_SEPARATE_COMPILATION) || \
+    defined(CGAL_HEXAHEDRAL_MESHING_COMPILE_INTEGER_GRID_MAP)
+#include <CGAL/Hexahedral_meshing/internal/integer_grid_map_impl.h>
+#endif
+
+#endif // CGAL_HEXAHEDRAL_MESHING_INTEGER_GRID_MAP_H

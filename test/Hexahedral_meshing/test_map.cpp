@@ -1,0 +1,263 @@
+// Tests of the integer-grid map (issue 5): exact affine map on a cube, exact transitions,
+// boundary and singularity constraints after sanitisation on every model, the cut of genus-1
+// shapes, tree alignment keeping edge classes, determinism.
+#include <CGAL/Hexahedral_meshing/integer_grid_map.h>
+#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include <CGAL/Hexahedral_meshing/frame_field.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/singularity_correction.h>
+#include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+
+#include "test_support.h"
+
+#include <Eigen/Geometry>
+
+#include <iostream>
+#include <random>
+
+namespace HM = CGAL::Hexahedral_meshing;
+typedef HM::Octahedral_group G;
+static const std::string data_dir = HM_DATA_DIR;
+
+static Eigen::Matrix3d random_rotation(std::mt19937& rng)
+{
+  std::normal_distribution<double> n;
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+// a cube [0,n]^3 of 6 n^3 Kuhn tets, rotated by Q, with the frame field Q (axis-aligned
+// to the cube)
+static HM::Tetrahedral_mesh kuhn_cube(int n, const Eigen::Matrix3d& Q)
+{
+  HM::Tetrahedral_mesh m;
+  auto id = [n](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      for(int k = 0; k <= n; ++k)
+      {
+        const Eigen::Vector3d p = Q * Eigen::Vector3d(i, j, k);
+        m.points.emplace_back(p[0], p[1], p[2]);
+      }
+  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(int k = 0; k < n; ++k)
+        for(const auto& p : perms)
+        {
+          int c[3] = {i, j, k};
+          std::array<int, 4> t;
+          t[0] = id(c[0], c[1], c[2]);
+          for(int s = 0; s < 3; ++s) { c[p[s]] += 1; t[s + 1] = id(c[0], c[1], c[2]); }
+          m.cells.push_back(t);
+        }
+  HM::prepare_tetrahedral_mesh(m);
+  m.frames.assign(m.cells.size(), Q);
+  HM::compute_matchings(m);
+  return m;
+}
+
+// the cube with an axis-aligned field and h = side / n: the map is x -> x / h up to an
+// integer translation, every corner exactly (to 1e-9), n^3 units of parameter volume
+static void test_cube_affine()
+{
+  std::mt19937 rng(7);
+  for(int trial = 0; trial < 2; ++trial)
+  {
+    const Eigen::Matrix3d Q = trial == 0 ? Eigen::Matrix3d::Identity() : random_rotation(rng);
+    const int n = 4;
+    const double side = 2.;
+    HM::Tetrahedral_mesh m = kuhn_cube(n, Q);
+    for(auto& p : m.points) p = HM::Point_3(p.x() * side / n, p.y() * side / n, p.z() * side / n);
+    const HM::Singularity_graph g = HM::compute_singularity_graph(m);
+    HM::Map_info info;
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_size(side / n), &info);
+    HM_CHECK_EQ(info.cut_facets, 0L);      // identity matchings everywhere: nothing to cut
+    HM_CHECK_EQ(info.flipped_cells, 0L);
+    HM_CHECK_EQ(info.degenerate_cells, 0L);
+    HM_CHECK_NEAR(info.parameter_volume, double(n * n * n), 1e-9);
+    HM_CHECK(info.energy < 1e-20);
+    HM_CHECK(HM::check_integer_grid_map(m, g, map).valid());
+    // f(x) = Q^T x / h + t with t the same for every corner, integer
+    Eigen::Vector3d t(0, 0, 0);
+    bool first = true;
+    double err = 0;
+    for(std::size_t c = 0; c < m.cells.size(); ++c)
+      for(int l = 0; l < 4; ++l)
+      {
+        const HM::Point_3& p = m.points[m.cells[c][l]];
+        const Eigen::Vector3d x = Q.transpose() * Eigen::Vector3d(p.x(), p.y(), p.z()) / (side / n);
+        const Eigen::Vector3d d = map.parameters[c][l] - x;
+        if(first) { t = d; first = false; }
+        err = std::max(err, (d - t).norm());
+      }
+    HM_CHECK(err < 1e-9);
+    for(int k = 0; k < 3; ++k) HM_CHECK_NEAR(t[k], std::round(t[k]), 1e-9);
+  }
+}
+
+static bool is_integer(double x) { return std::floor(x) == x; }
+
+struct Prepared
+{
+  HM::Tetrahedral_mesh mesh;
+  HM::Singularity_graph graph;
+};
+
+static Prepared prepare(const HM::Triangle_soup& surface, double tet_size)
+{
+  Prepared p;
+  p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size));
+  HM::refine_boundary_cells(p.mesh);
+  HM::compute_frame_field(p.mesh);
+  HM::compute_matchings(p.mesh);
+  p.graph = HM::correct_singularities(p.mesh);
+  HM::straighten_singular_lines(p.mesh, p.graph);
+  return p;
+}
+
+// every cut facet's transition holds exactly, every boundary facet's constrained coordinate
+// is one integer, every singular edge's transverse coordinates are integers -- read off the
+// parameters directly here, not only through check_integer_grid_map()
+static void check_exact(const HM::Tetrahedral_mesh& m, const HM::Singularity_graph& g, const HM::Integer_grid_map& map,
+                        const std::string& name)
+{
+  long bad_transitions = 0, bad_boundary = 0, bad_singular = 0, cut = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      const int n = m.neighbors[c][i];
+      const auto& fl = HM::Tetrahedral_mesh::facet_local_vertices(i);
+      if(n < 0)
+      {
+        const int a = map.boundary_axes[c][i];
+        HM_CHECK(a >= 0 && a < 3);
+        const double x0 = map.parameters[c][fl[0]][a];
+        for(int l : fl)
+          if(map.parameters[c][l][a] != x0 || !is_integer(x0)) ++bad_boundary;
+        continue;
+      }
+      if(map.cut[c][i]) ++cut;
+      else HM_CHECK(map.transitions[c][i] == G::identity);
+      const Eigen::Matrix3d R = G::to_matrix3d(map.transitions[c][i]);
+      for(int l : fl)
+      {
+        const Eigen::Vector3d& xs = map.parameters[c][l];
+        const Eigen::Vector3d& xt = map.parameters[n][m.local_index(n, m.cells[c][l])];
+        const Eigen::Vector3d y = R.transpose() * xs; // entries are +-xs[k]: exact
+        for(int d = 0; d < 3; ++d)
+          if(xt[d] != y[d] + double(map.translations[c][i][d])) ++bad_transitions;
+      }
+    }
+  for(const HM::Singular_edge& e : g.edges)
+  {
+    if(e.surface) continue;
+    const Eigen::Vector3d axis = G::to_matrix3d(map.alignment[e.cell]).transpose().col(G::axis(e.type));
+    for(int v : e.vertices)
+    {
+      const Eigen::Vector3d& x = map.parameters[e.cell][m.local_index(e.cell, v)];
+      for(int d = 0; d < 3; ++d)
+        if(axis[d] == 0 && !is_integer(x[d])) ++bad_singular;
+    }
+  }
+  std::cout << name << ": " << cut / 2 << " cut facets, violations " << bad_transitions << " / " << bad_boundary << " / "
+            << bad_singular << std::endl;
+  HM_CHECK_EQ(bad_transitions, 0L);
+  HM_CHECK_EQ(bad_boundary, 0L);
+  HM_CHECK_EQ(bad_singular, 0L);
+  const HM::Map_check chk = HM::check_integer_grid_map(m, g, map);
+  HM_CHECK_EQ(chk.transition_violations, 0L);
+  HM_CHECK_EQ(chk.boundary_violations, 0L);
+  HM_CHECK_EQ(chk.singular_violations, 0L);
+}
+
+// tree alignment re-expresses frames, so interior edge types are conjugated: same class
+static void check_classes_kept(const HM::Tetrahedral_mesh& m, const HM::Integer_grid_map& map)
+{
+  HM::Tetrahedral_mesh a = m;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+  {
+    a.frames[c] = m.frames[c] * G::to_matrix3d(map.alignment[c]);
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] >= 0) a.matchings[c][i] = map.transitions[c][i];
+  }
+  long checked = 0, changed = 0;
+  for(std::size_t c = 0; c < m.cells.size(); c += 7)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+      {
+        const int u = std::min(m.cells[c][i], m.cells[c][j]), v = std::max(m.cells[c][i], m.cells[c][j]);
+        bool boundary = false;
+        HM::Singular_edge e0, e1;
+        const bool s0 = HM::internal::classify_edge(m, u, v, int(c), e0, &boundary);
+        if(boundary) continue;
+        const bool s1 = HM::internal::classify_edge(a, u, v, int(c), e1);
+        ++checked;
+        if(s0 != s1 || (s0 && e0.type_class != e1.type_class)) ++changed;
+      }
+  HM_CHECK(checked > 100);
+  HM_CHECK_EQ(changed, 0L);
+}
+
+static void test_models()
+{
+  // name, surface, tet size, must the map have no flipped cell (the issue's list, where it
+  // holds today; see the manual for the others)
+  struct Model { std::string name; HM::Triangle_soup surface; double tet_size; bool no_flip; };
+  std::vector<Model> models = {
+    {"cube", HM::make_analytic_shape("cube"), 0.08, true},
+    {"box-with-hole", HM::make_analytic_shape("box-with-hole"), 0.05, true},
+    {"cylinder", HM::make_analytic_shape("cylinder"), 0.03, true},
+    {"torus", HM::make_analytic_shape("torus"), 0.03, false},
+    {"sphere", HM::IO::read_surface(data_dir + "/sphere.off"), 0.03, false},
+    {"fandisk", HM::IO::read_surface(data_dir + "/fandisk.off"), 0.03, false}};
+  for(const Model& md : models)
+  {
+    Prepared p = prepare(md.surface, md.tet_size);
+    HM::Map_info info;
+    const double h = 0.1 * p.mesh.bbox_diagonal();
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+    std::cout << md.name << ": " << p.mesh.cells.size() << " tets, " << info.free_variables << " unknowns, "
+              << info.integer_variables << " integer, " << info.patches << " patches, flipped " << info.flipped_cells
+              << ", degenerate " << info.degenerate_cells << ", energy " << info.energy << ", " << info.seconds << " s"
+              << std::endl;
+    check_exact(p.mesh, p.graph, map, md.name);
+    HM_CHECK_EQ(info.relaxed_integer_constraints, 0L);
+    HM_CHECK(info.redundant_constraints > 0); // transitions around regular edges repeat each other
+    if(md.no_flip) HM_CHECK_EQ(info.flipped_cells, 0L);
+    if(md.name == "box-with-hole" || md.name == "torus")
+    {
+      // genus 1: the ball-like cut must keep a patch across the handle.  Its facets have an
+      // identity matching (they are cut for topology, not for a jump).
+      long identity_cut = 0;
+      for(std::size_t c = 0; c < p.mesh.cells.size(); ++c)
+        for(int i = 0; i < 4; ++i)
+          if(map.cut[c][i] && map.transitions[c][i] == G::identity) ++identity_cut;
+      HM_CHECK(identity_cut > 0);
+      HM_CHECK(info.patches >= 1);
+    }
+    if(md.name == "cube")
+    {
+      // the unit cube with its axis-aligned field: faces at integers 1/h rounded apart, the
+      // map exactly affine in between
+      const double k = std::round(1. / h);
+      HM_CHECK_NEAR(info.parameter_volume, k * k * k, 1e-6);
+      HM_CHECK(info.energy < std::pow(k * h - 1, 2) + 1e-9);
+    }
+    if(md.name == "sphere")
+    {
+      check_classes_kept(p.mesh, map);
+      // determinism: the same input gives the same map
+      const HM::Integer_grid_map again = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h));
+      HM_CHECK(again.parameters == map.parameters);
+    }
+  }
+}
+
+int main()
+{
+  test_cube_affine();
+  test_models();
+  return hm_test::finish("test_map");
+}
