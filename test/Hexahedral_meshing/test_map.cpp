@@ -63,12 +63,20 @@ static HM::Tetrahedral_mesh kuhn_cube(int n, const Eigen::Matrix3d& Q)
 static void test_cube_affine()
 {
   std::mt19937 rng(7);
-  for(int trial = 0; trial < 2; ++trial)
+  for(int trial = 0; trial < 3; ++trial)
   {
     const Eigen::Matrix3d Q = trial == 0 ? Eigen::Matrix3d::Identity() : random_rotation(rng);
     const int n = 4;
     const double side = 2.;
     HM::Tetrahedral_mesh m = kuhn_cube(n, Q);
+    if(trial == 2)
+    {
+      // the same field, each frame re-expressed by a random element of the group: every
+      // matching becomes non-trivial, the tree alignment must undo it
+      std::uniform_int_distribution<int> pick(0, 23);
+      for(Eigen::Matrix3d& F : m.frames) F = F * G::to_matrix3d(G::Element(pick(rng)));
+      HM::compute_matchings(m);
+    }
     for(auto& p : m.points) p = HM::Point_3(p.x() * side / n, p.y() * side / n, p.z() * side / n);
     const HM::Singularity_graph g = HM::compute_singularity_graph(m);
     HM::Map_info info;
@@ -79,7 +87,8 @@ static void test_cube_affine()
     HM_CHECK_NEAR(info.parameter_volume, double(n * n * n), 1e-9);
     HM_CHECK(info.energy < 1e-20);
     HM_CHECK(HM::check_integer_grid_map(m, g, map).valid());
-    // f(x) = Q^T x / h + t with t the same for every corner, integer
+    // f(x) = A_c Q^T x / h + t: the parameters of a cell are those of the aligned frame
+    // F_c P_c = Q A_c^T, one signed permutation A for the whole (connected) cube
     Eigen::Vector3d t(0, 0, 0);
     bool first = true;
     double err = 0;
@@ -87,7 +96,9 @@ static void test_cube_affine()
       for(int l = 0; l < 4; ++l)
       {
         const HM::Point_3& p = m.points[m.cells[c][l]];
-        const Eigen::Vector3d x = Q.transpose() * Eigen::Vector3d(p.x(), p.y(), p.z()) / (side / n);
+        const Eigen::Matrix3d A = (m.frames[c] * G::to_matrix3d(map.alignment[c])).transpose() * Q;
+        HM_CHECK((A - (m.frames[0] * G::to_matrix3d(map.alignment[0])).transpose() * Q).norm() < 1e-9);
+        const Eigen::Vector3d x = A * Q.transpose() * Eigen::Vector3d(p.x(), p.y(), p.z()) / (side / n);
         const Eigen::Vector3d d = map.parameters[c][l] - x;
         if(first) { t = d; first = false; }
         err = std::max(err, (d - t).norm());
