@@ -150,6 +150,9 @@ int main(int argc, char** argv)
   std::printf(" %8s", "peak_MB");
   if(stop >= HM::STAGE_FIELD) std::printf(" %9s %8s %8s", "energy", "misal_av", "misal_mx");
   if(stop >= HM::STAGE_SINGULARITIES) std::printf(" %8s %6s %6s %6s %6s", "match_mx", "sing", "Comp", "Zz-in", "Zz-surf");
+  if(stop >= HM::STAGE_CORRECTION) std::printf(" %7s %9s", "fix_s", "resmoo_s");
+  if(stop >= HM::STAGE_MAP)
+    std::printf(" %8s %8s %6s %8s %8s %8s", "igm_s", "unknowns", "ints", "factor_s", "round_s", "flipped");
   std::printf("  status\n");
   for(const std::string& m : models)
     for(double size : sizes)
@@ -170,6 +173,18 @@ int main(int argc, char** argv)
         std::printf(" %8.1f %6.0f %6.0f %6.0f %6.0f", json_number(j, "matched_angle_max_deg"),
                     json_number(j, "singular_edges", p), json_number(j, "compound", p), json_number(j, "zigzag_inner", p),
                     json_number(j, "zigzag_surface", p));
+      }
+      if(stop >= HM::STAGE_CORRECTION)
+        std::printf(" %7.2f %9.2f", json_number(j, "correction_fix_seconds"), json_number(j, "correction_resmoothing_seconds"));
+      if(stop >= HM::STAGE_MAP)
+      {
+        // the map object is written even when the map has flipped cells (the stage then fails)
+        const std::size_t p = j.find("\"map\": {");
+        const bool has = p != std::string::npos;
+        std::printf(" %8.2f %8.0f %6.0f %8.2f %8.2f %8.0f", has ? json_number(j, "seconds", p) : std::nan(""),
+                    has ? json_number(j, "free_variables", p) : std::nan(""),
+                    has ? json_number(j, "integer_variables", p) : std::nan(""), json_number(j, "map_factor_seconds"),
+                    json_number(j, "map_rounding_seconds"), has ? json_number(j, "flipped_cells", p) : std::nan(""));
       }
       std::printf("  %s\n", r.crashed ? "crashed" : first_error(j).c_str());
       std::fflush(stdout);
