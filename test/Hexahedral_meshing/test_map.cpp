@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <iostream>
 #include <random>
 
@@ -266,9 +267,81 @@ static void test_models()
   }
 }
 
+// Synthetic fields whose seamless map is known to exist: the map must find it.  On the
+// cylinder (axis z through the origin), frames Rz(s phi / 4) have one singular line of
+// valence 3 (s = 1) or 5 (s = -1) along the axis, the field of the cone maps z^(3/4) and
+// z^(5/4); on the torus the frames (e_rho, e_phi, e_z) have no singularity but a handle.
+// Only cells touching the singular line may flip (its staircase), the energy stays small.
+static void test_synthetic_fields()
+{
+  const HM::Triangle_soup cyl = HM::make_analytic_shape("cylinder");
+  const HM::Triangle_soup tor = HM::make_analytic_shape("torus");
+  for(int field = 0; field < 3; ++field)
+  {
+    HM::Tetrahedral_mesh m = HM::tetrahedralize(field < 2 ? cyl : tor, HM::parameters::tet_size(0.04));
+    for(std::size_t c = 0; c < m.cells.size(); ++c)
+    {
+      double x = 0, y = 0;
+      for(int v : m.cells[c]) { x += m.points[v].x() / 4; y += m.points[v].y() / 4; }
+      const double phi = std::atan2(y, x);
+      if(field < 2)
+        m.frames.push_back(Eigen::AngleAxisd((field == 0 ? 1 : -1) * phi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+      else
+        m.frames.push_back(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+    }
+    HM::compute_matchings(m);
+    HM::Singularity_graph g = HM::compute_singularity_graph(m);
+    // the field is not boundary-aligned: its surface edges do not matter, the boundary is free
+    g.edges.erase(std::remove_if(g.edges.begin(), g.edges.end(), [](const HM::Singular_edge& e) { return e.surface; }),
+                  g.edges.end());
+    std::vector<char> on_line(m.points.size(), 0);
+    int valence = 0;
+    for(const HM::Singular_edge& e : g.edges)
+    {
+      on_line[e.vertices[0]] = on_line[e.vertices[1]] = 1;
+      valence = e.valence;
+    }
+    HM::Map_options o;
+    o.hex_size = 0.05;
+    o.boundary_constraints = false;
+    HM::Map_info info;
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, o, &info);
+    long flipped_off_line = 0, flipped = 0;
+    for(std::size_t c = 0; c < m.cells.size(); ++c)
+    {
+      const auto& u = map.parameters[c];
+      const HM::Point_3 p[4] = {{u[0][0], u[0][1], u[0][2]}, {u[1][0], u[1][1], u[1][2]},
+                                {u[2][0], u[2][1], u[2][2]}, {u[3][0], u[3][1], u[3][2]}};
+      if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::NEGATIVE) continue;
+      ++flipped;
+      bool touches = false;
+      for(int v : m.cells[c]) touches = touches || on_line[v];
+      if(!touches) ++flipped_off_line;
+    }
+    std::cout << "synthetic field " << field << ": " << g.edges.size() << " singular edges (valence " << valence
+              << "), " << info.cut_facets << " cut facets, flipped " << flipped << " of " << m.cells.size()
+              << ", energy " << info.energy << std::endl;
+    if(field < 2)
+    {
+      HM_CHECK(!g.edges.empty());
+      HM_CHECK_EQ(valence, field == 0 ? 3 : 5);
+      HM_CHECK(info.cut_facets > 0);
+    }
+    else
+      HM_CHECK(g.edges.empty());
+    HM_CHECK_EQ(flipped_off_line, 0L);
+    HM_CHECK(flipped * 100 < long(m.cells.size()));
+    HM_CHECK(info.energy < 0.05);
+    const HM::Map_check chk = HM::check_integer_grid_map(m, g, map);
+    HM_CHECK_EQ(chk.transition_violations, 0L);
+    HM_CHECK_EQ(chk.singular_violations, 0L);
+  }
+}
+
 int main()
 {
   test_cube_affine();
+  test_synthetic_fields();
   test_models();
   return hm_test::finish("test_map");
 }

@@ -33,6 +33,9 @@ struct Map_options
   double hex_size = 0;
   /// round the integer variables (false: the continuous minimiser, for diagnostics)
   bool round = true;
+  /// constrain boundary facets to integer planes (false leaves the boundary free, e.g. to
+  /// study the map of a field that is not boundary-aligned)
+  bool boundary_constraints = true;
   /// rounds of local stiffening against flipped cells after the rounding
   int stiffening_rounds = 5;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map

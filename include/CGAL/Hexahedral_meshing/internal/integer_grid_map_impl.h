@@ -511,7 +511,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     for(std::size_t s = 0; s < seeds.size(); ++s)
       for(int d = 0; d < 3; ++d)
       {
-        if(pinned[s][d] >= 0) elim.add_row({{base_b + pinned[s][d], 1.}}, 0.);
+        if(pinned[s][d] >= 0 && options.boundary_constraints) elim.add_row({{base_b + pinned[s][d], 1.}}, 0.);
         else elim.add_row({{xvar(seeds[s], 0, d), 1.}}, 0.); // no boundary along d: pin a corner
       }
   }
@@ -546,7 +546,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     }
   }
   // boundary facets: the constrained coordinate is one integer
-  for(std::size_t b = 0; b < bfacets.size(); ++b)
+  for(std::size_t b = 0; b < bfacets.size() && options.boundary_constraints; ++b)
   {
     const int c = bfacets[b][0], i = bfacets[b][1];
     const int r = map.boundary_axes[c][i];
