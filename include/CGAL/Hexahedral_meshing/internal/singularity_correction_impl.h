@@ -15,6 +15,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <functional>
@@ -454,36 +456,47 @@ CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& m, const Correction_option
       y[t] = r;
     });
   };
-  for(int d = 0; d < 3; ++d)
+  // one sparse SPD matrix for the three row systems (3 unknowns per cell), solved by
+  // conjugate gradients with an incomplete Cholesky preconditioner, warm-started at the
+  // current frames (the matchings changed only near the corrected edges)
   {
-    std::vector<V3> x(n), b(n), r(n), z(n), p(n), Ap(n);
-    std::vector<double> diag(n);
+    std::vector<Eigen::Triplet<double> > trip;
+    trip.reserve(n * 9 * 5);
     for(std::size_t t = 0; t < n; ++t)
     {
-      x[t] = m.frames[t].row(d).transpose();
-      b[t] = bNa[t].row(d).transpose();
-      diag[t] = w[t][0] + w[t][1] + w[t][2] + w[t][3] + bAA[t].trace() / 3. + 1e-300;
+      Eigen::Matrix3d D = bAA[t];
+      for(int i = 0; i < 4; ++i)
+      {
+        const int s = m.neighbors[t][i];
+        if(s < 0) continue;
+        D += w[t][i] * Eigen::Matrix3d::Identity();
+        const Octahedral_group::Matrix& Rts = Octahedral_group::matrix(m.matchings[t][i]);
+        for(int a = 0; a < 3; ++a)
+          for(int b = 0; b < 3; ++b)
+            if(Rts[a][b] != 0) trip.emplace_back(int(3 * t + a), 3 * s + b, -w[t][i] * Rts[a][b]);
+      }
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b)
+          if(D(a, b) != 0) trip.emplace_back(int(3 * t + a), int(3 * t + b), D(a, b));
     }
-    apply(x, Ap);
-    for(std::size_t t = 0; t < n; ++t) { r[t] = b[t] - Ap[t]; z[t] = r[t] / diag[t]; p[t] = z[t]; }
-    auto dot = [&](const std::vector<V3>& u, const std::vector<V3>& v) {
-      return deterministic_sum(n, [&](std::size_t t) { return u[t].dot(v[t]); });
-    };
-    double rz = dot(r, z);
-    const double bn = std::sqrt(dot(b, b)) + 1e-300;
-    for(int it = 0; it < 2000 && std::sqrt(dot(r, r)) > 1e-6 * bn; ++it)
+    Eigen::SparseMatrix<double> A(int(3 * n), int(3 * n));
+    A.setFromTriplets(trip.begin(), trip.end());
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                             Eigen::IncompleteCholesky<double> > cg;
+    cg.setTolerance(1e-6);
+    cg.setMaxIterations(2000);
+    cg.compute(A);
+    for(int d = 0; d < 3; ++d)
     {
-      apply(p, Ap);
-      const double pAp = dot(p, Ap);
-      if(!(pAp > 0)) break;
-      const double alpha = rz / pAp;
-      parallel_for_each_index(n, [&](std::size_t t) { x[t] += alpha * p[t]; r[t] -= alpha * Ap[t]; z[t] = r[t] / diag[t]; });
-      const double rz_new = dot(r, z);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-      parallel_for_each_index(n, [&](std::size_t t) { p[t] = z[t] + beta * p[t]; });
+      Eigen::VectorXd b(3 * n), x0(3 * n);
+      for(std::size_t t = 0; t < n; ++t)
+      {
+        b.segment<3>(3 * t) = bNa[t].row(d).transpose();
+        x0.segment<3>(3 * t) = m.frames[t].row(d).transpose();
+      }
+      const Eigen::VectorXd x = cg.solveWithGuess(b, x0);
+      for(std::size_t t = 0; t < n; ++t) m.frames[t].row(d) = x.segment<3>(3 * t).transpose();
     }
-    for(std::size_t t = 0; t < n; ++t) m.frames[t].row(d) = x[t].transpose();
   }
   for(std::size_t t = 0; t < n; ++t) m.frames[t] = polar_rotation(m.frames[t]);
   // (2) Gauss-Seidel on SO(3): each frame maximises tr(F^T M), M the weighted sum of the
