@@ -38,7 +38,8 @@ add_library(CGAL_Hexahedral_meshing STATIC
   src/Hexahedral_meshing/hex_quality.cpp
   src/Hexahedral_meshing/frame_field.cpp
   src/Hexahedral_meshing/singularity_correction.cpp
-  src/Hexahedral_meshing/integer_grid_map.cpp)
+  src/Hexahedral_meshing/integer_grid_map.cpp
+  src/Hexahedral_meshing/hex_extraction.cpp)
 target_include_directories(CGAL_Hexahedral_meshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Every translation unit that links the library sees declarations only (see
 # include/CGAL/Hexahedral_meshing/internal/config.h): Mesh_3 and friends compile once.
