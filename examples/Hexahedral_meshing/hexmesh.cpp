@@ -200,7 +200,7 @@ int main(int argc, char** argv)
       HM::IO::write_singularity_graph(prefix + ".singularities.vtk", r.tets, {{&r.singularities_before, 0}});
     if(!r.map.parameters.empty() && (options.stop_after == HM::STAGE_MAP || r.code == HM::MAP_FAILED))
       HM::IO::write_integer_grid_map(prefix + ".map.vtk", r.tets, r.map);
-    if(!r.hexes.hexes.empty())
+    if(r.report.valid) // an invalid hex mesh is not written: exit 3 and the report say why
     {
       HM::IO::write_hex_mesh(prefix + ".hex.mesh", r.hexes);
       HM::IO::write_hex_mesh(prefix + ".hex.vtk", r.hexes);

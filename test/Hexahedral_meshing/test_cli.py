@@ -124,13 +124,18 @@ def main():
             orient = vtk.split("SCALARS orientation int 1\nLOOKUP_TABLE default\n")[1].split("SCALARS")[0].split()
             check(len(orient) == ncells and "-1" not in orient, "%s: no flipped cell in map.vtk" % model)
 
-        # --- the full pipeline: stages not written yet say so, exit 3, report written
-        r = run(hexmesh, ["shape:cube", "-o", prefix + "_full", "--tet-size", "0.1", "--quiet"], work)
-        check(r.returncode == 3, "full pipeline: exit %d (3 expected while stages are missing)" % r.returncode)
+        # --- the full pipeline on the cube: a valid hex mesh, written in both formats
+        r = run(hexmesh, ["shape:cube", "-o", prefix + "_full", "--tet-size", "0.1", "--hex-size", "0.1", "--quiet"], work)
+        check(r.returncode == 0, "full pipeline on the cube: exit %d: %s" % (r.returncode, r.stderr))
         with open(prefix + "_full.report.json") as f:
             rep = json.load(f)
-        check(rep["valid"] is False and any("not implemented" in e for e in rep["errors"]), "reason in report")
-        check(not os.path.exists(prefix + "_full.hex.mesh"), "no hex mesh faked")
+        k = round(1 / (0.1 * 3 ** 0.5))  # hexes per side: the faces sit at integers 1/h apart
+        check(rep["valid"] is True and rep["hexes"] == k ** 3 and not rep["errors"], "cube: valid, %d hexes" % k ** 3)
+        check(abs(rep["quality"]["sj_min"] - 1) < 1e-9, "cube: every scaled Jacobian is 1")
+        check(os.path.exists(prefix + "_full.hex.mesh") and os.path.exists(prefix + "_full.hex.vtk"), "hex files written")
+        with open(prefix + "_full.hex.vtk") as f:
+            vtk = f.read()
+        check(int(vtk.split("CELLS ")[1].split()[0]) == k ** 3, "hex.vtk has every hex")
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")

@@ -19,6 +19,9 @@
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
+#include <CGAL/Hexahedral_meshing/hex_extraction.h>
+#include <CGAL/Hexahedral_meshing/post_processing.h>
+#include <CGAL/Hexahedral_meshing/hex_quality.h>
 
 #include <functional>
 #include <string>
@@ -67,6 +70,8 @@ struct Pipeline_options
   double hex_size = 0.05;
   /// options of the integer-grid map (its `hex_size` is set from the one above)
   Map_options map;
+  /// snapping and smoothing of the extracted hexes
+  Post_processing_options post_processing;
   /// last stage to run
   Stage stop_after = STAGE_HEXES;
   /// worker threads for the parallel loops (1 = sequential; results do not depend on it)

@@ -221,8 +221,43 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     }
     if(o.stop_after == STAGE_MAP) return r;
 
-    // ---- hex extraction is built by the next issue; say so rather than fake it
-    throw Error(NOT_IMPLEMENTED, std::string("stage '") + stage_name(STAGE_HEXES) + "' is not implemented yet");
+    // ---- hex extraction, snapping and smoothing, validity and quality
+    timer.reset();
+    {
+      Extraction_info ei;
+      r.hexes = extract_hexahedra(r.tets, r.map, &ei);
+      Post_processing_info pi;
+      post_process(r.hexes, r.tets, r.surface, o.post_processing, &pi);
+      rep.details.emplace_back("extraction_grid_points", double(ei.grid_points));
+      rep.details.emplace_back("extraction_failed_walks", double(ei.failed_walks));
+      rep.details.emplace_back("extraction_collapsed_hexes", double(ei.collapsed_hexes));
+      rep.details.emplace_back("extraction_spatial_merges", double(ei.spatial_merges));
+      rep.details.emplace_back("extraction_seconds", ei.seconds);
+      rep.details.emplace_back("snapped_to_surface", double(pi.snapped_to_surface));
+      rep.details.emplace_back("snapped_to_features", double(pi.snapped_to_features));
+      rep.details.emplace_back("snapped_to_corners", double(pi.snapped_to_corners));
+      rep.details.emplace_back("snaps_undone", double(pi.snaps_undone));
+      rep.details.emplace_back("smoothing_moves", double(pi.smoothing_moves));
+      rep.details.emplace_back("sj_min_before_post_processing", pi.sj_min_before);
+      rep.hexes = long(r.hexes.number_of_hexes());
+      rep.hex_vertices = long(r.hexes.number_of_vertices());
+      if(r.hexes.hexes.empty())
+        throw Error(EXTRACTION_FAILED, "hex extraction produced no hexahedron (is the hex size larger than the model?)");
+      const Hex_quality q = evaluate_hex_quality(r.hexes, &r.surface);
+      rep.quality = Quality_summary{q.sj_min, q.sj_mean, q.edge_ratio_mean, q.dihedral_min_deg, q.dihedral_max_deg,
+                                    q.hausdorff_rel, q.regular_vertex_fraction};
+      const Hex_mesh_check chk = check_hex_mesh(r.hexes);
+      rep.valid = chk.valid && ei.failed_walks == 0;
+      if(!rep.valid)
+        throw Error(EXTRACTION_FAILED, "the hex mesh is not valid: " +
+                                         (chk.valid ? std::to_string(ei.failed_walks) + " hexes could not be built"
+                                                    : chk.summary()));
+      finish_stage(STAGE_HEXES, timer.time(),
+                   std::to_string(r.hexes.number_of_hexes()) + " hexes, " + std::to_string(r.hexes.number_of_vertices()) +
+                     " vertices, scaled Jacobian min " + internal::fixed(q.sj_min, 3) + " mean " +
+                     internal::fixed(q.sj_mean, 3) + ", Hausdorff " + internal::fixed(q.hausdorff_rel * 1e3, 2) +
+                     "e-3 of the diagonal, valid");
+    }
   }
   catch(const Error& e)
   {

@@ -1,0 +1,198 @@
+// Copyright (c) 2026 The Hexahedral_meshing developers.
+// This file is part of the Hexahedral_meshing package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Implementation of <CGAL/Hexahedral_meshing/post_processing.h>.
+#ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_POST_PROCESSING_IMPL_H
+#define CGAL_HEXAHEDRAL_MESHING_INTERNAL_POST_PROCESSING_IMPL_H
+
+#include <CGAL/Hexahedral_meshing/post_processing.h>
+#include <CGAL/Hexahedral_meshing/hex_quality.h>
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Hexahedral_meshing {
+namespace internal {
+
+inline std::array<Point_3, 8> hex_corners(const Hex_mesh& h, int i)
+{
+  std::array<Point_3, 8> p;
+  for(int k = 0; k < 8; ++k) p[k] = h.points[h.hexes[i][k]];
+  return p;
+}
+
+inline double min_scaled_jacobian(const Hex_mesh& h, const std::vector<int>& hexes)
+{
+  double q = std::numeric_limits<double>::infinity();
+  for(int i : hexes) q = (std::min)(q, scaled_jacobian(hex_corners(h, i)));
+  return q;
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, const Triangle_soup& surface,
+                                 const Post_processing_options& o, Post_processing_info* info_out)
+{
+  using namespace internal;
+  Post_processing_info info;
+  const std::size_t nv = h.points.size(), nh = h.hexes.size();
+  std::vector<std::vector<int> > hexes_of(nv);
+  for(std::size_t i = 0; i < nh; ++i)
+    for(int v : h.hexes[i]) hexes_of[v].push_back(int(i));
+  std::vector<int> all(nh);
+  for(std::size_t i = 0; i < nh; ++i) all[i] = int(i);
+  info.sj_min_before = nh ? min_scaled_jacobian(h, all) : 0;
+
+  // boundary quads: the faces in one hex; their outward normals at their vertices
+  std::map<std::array<int, 4>, std::pair<int, int> > faces;
+  std::map<std::array<int, 4>, int> count;
+  for(std::size_t i = 0; i < nh; ++i)
+    for(int f = 0; f < 6; ++f)
+    {
+      std::array<int, 4> k;
+      for(int j = 0; j < 4; ++j) k[j] = h.hexes[i][Hex_mesh::face_local_vertices(f)[j]];
+      std::sort(k.begin(), k.end());
+      ++count[k];
+      faces[k] = {int(i), f};
+    }
+  std::vector<std::vector<Vector_3> > normals(nv);
+  std::vector<char> boundary(nv, 0);
+  for(const auto& [k, n] : count)
+  {
+    if(n != 1) continue;
+    const auto [i, f] = faces[k];
+    const auto& l = Hex_mesh::face_local_vertices(f);
+    const Point_3* p[4];
+    for(int j = 0; j < 4; ++j) p[j] = &h.points[h.hexes[i][l[j]]];
+    Vector_3 nrm = CGAL::cross_product(*p[2] - *p[0], *p[3] - *p[1]);
+    const double len = std::sqrt(nrm.squared_length());
+    if(len > 0) nrm = nrm / len;
+    for(int j = 0; j < 4; ++j)
+    {
+      boundary[h.hexes[i][l[j]]] = 1;
+      normals[h.hexes[i][l[j]]].push_back(nrm);
+    }
+  }
+
+  if(o.snap && !surface.triangles.empty())
+  {
+    typedef Kernel::Triangle_3 Triangle_3;
+    typedef Kernel::Segment_3 Segment_3;
+    typedef std::vector<Triangle_3>::const_iterator Titer;
+    typedef std::vector<Segment_3>::const_iterator Siter;
+    typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, Titer> > > Ttree;
+    typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, Siter> > > Stree;
+    std::vector<Triangle_3> tris;
+    for(const auto& t : surface.triangles) tris.emplace_back(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]);
+    Ttree ttree(tris.begin(), tris.end());
+    ttree.accelerate_distance_queries();
+    std::vector<Segment_3> segs;
+    for(const auto& e : tets.feature_edges) segs.emplace_back(tets.points[e[0]], tets.points[e[1]]);
+    Stree stree(segs.begin(), segs.end());
+    if(!segs.empty()) stree.accelerate_distance_queries();
+    const std::vector<Point_3> before = h.points;
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      if(!boundary[v]) continue;
+      // how many ways the boundary quads at v face (greedy clusters of 40 degrees)
+      std::vector<Vector_3> dirs;
+      for(const Vector_3& n : normals[v])
+      {
+        bool found = false;
+        for(const Vector_3& d : dirs) found = found || n * d > std::cos(40. * CGAL_PI / 180.);
+        if(!found) dirs.push_back(n);
+      }
+      if(dirs.size() >= 3 && !tets.feature_corners.empty())
+      {
+        double best = std::numeric_limits<double>::infinity();
+        Point_3 q = h.points[v];
+        for(int c : tets.feature_corners)
+          if(CGAL::squared_distance(tets.points[c], h.points[v]) < best)
+          {
+            best = CGAL::squared_distance(tets.points[c], h.points[v]);
+            q = tets.points[c];
+          }
+        h.points[v] = q;
+        ++info.snapped_to_corners;
+      }
+      else if(dirs.size() >= 2 && !segs.empty())
+      {
+        h.points[v] = stree.closest_point(h.points[v]);
+        ++info.snapped_to_features;
+      }
+      else
+      {
+        h.points[v] = ttree.closest_point(h.points[v]);
+        ++info.snapped_to_surface;
+      }
+    }
+    // undo the snaps of the vertices of hexes they inverted, until none is
+    for(int round = 0; round < 10; ++round)
+    {
+      std::size_t undone = 0;
+      for(std::size_t i = 0; i < nh; ++i)
+        if(!is_positively_oriented(hex_corners(h, int(i))))
+          for(int v : h.hexes[i])
+            if(!(h.points[v] == before[v]))
+            {
+              h.points[v] = before[v];
+              ++undone;
+            }
+      info.snaps_undone += long(undone);
+      if(undone == 0) break;
+    }
+  }
+
+  // smoothing of interior vertices, a move kept only if it raises the local minimum
+  std::vector<std::vector<int> > neighbours(nv);
+  for(std::size_t i = 0; i < nh; ++i)
+    for(int e = 0; e < 12; ++e)
+    {
+      const int a = h.hexes[i][Hex_mesh::edge_local_vertices(e)[0]], b = h.hexes[i][Hex_mesh::edge_local_vertices(e)[1]];
+      neighbours[a].push_back(b);
+      neighbours[b].push_back(a);
+    }
+  for(auto& n : neighbours)
+  {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  for(int sweep = 0; sweep < o.smoothing_iterations; ++sweep)
+  {
+    long moves = 0;
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      if(boundary[v] || neighbours[v].empty()) continue;
+      double x = 0, y = 0, z = 0;
+      for(int u : neighbours[v]) { x += h.points[u].x(); y += h.points[u].y(); z += h.points[u].z(); }
+      const double k = double(neighbours[v].size());
+      const Point_3 old = h.points[v], target(x / k, y / k, z / k);
+      const double q0 = min_scaled_jacobian(h, hexes_of[v]);
+      for(double t : {1.0, 0.5, 0.25})
+      {
+        h.points[v] = old + t * (target - old);
+        if(min_scaled_jacobian(h, hexes_of[v]) > q0 + 1e-12) { ++moves; break; }
+        h.points[v] = old;
+      }
+    }
+    info.smoothing_moves += moves;
+    if(moves == 0) break;
+  }
+  info.sj_min_after = nh ? min_scaled_jacobian(h, all) : 0;
+  if(info_out) *info_out = info;
+}
+
+} // namespace Hexahedral_meshing
+} // namespace CGAL
+
+#endif // CGAL_HEXAHEDRAL_MESHING_INTERNAL_POST_PROCESSING_IMPL_H
