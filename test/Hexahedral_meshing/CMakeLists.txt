@@ -39,3 +39,7 @@ add_executable(test_map test_map.cpp)
 target_link_libraries(test_map PRIVATE CGAL_Hexahedral_meshing)
 target_compile_definitions(test_map PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_test(NAME map COMMAND test_map WORKING_DIRECTORY ${HM_TEST_DIR})
+
+add_executable(test_hexes test_hexes.cpp)
+target_link_libraries(test_hexes PRIVATE CGAL_Hexahedral_meshing)
+add_test(NAME hexes COMMAND test_hexes WORKING_DIRECTORY ${HM_TEST_DIR})

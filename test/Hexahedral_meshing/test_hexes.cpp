@@ -1,0 +1,128 @@
+// Tests of hex extraction and post-processing (issue 6, first part): the cube gives exactly
+// n^3 perfect hexes with its boundary on the box, the box with a hole a valid mesh, the hex
+// count matches the parameter volume, and extraction does not depend on the cell order.
+#include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/hex_extraction.h>
+#include <CGAL/Hexahedral_meshing/hex_quality.h>
+#include <CGAL/Hexahedral_meshing/post_processing.h>
+
+#include "test_support.h"
+
+#include <algorithm>
+#include <iostream>
+#include <random>
+
+namespace HM = CGAL::Hexahedral_meshing;
+
+static HM::Pipeline_result mapped(const std::string& input, double tet_size, double hex_size)
+{
+  HM::Pipeline_options o;
+  o.tetrahedralization.tet_size = tet_size;
+  o.hex_size = hex_size;
+  o.stop_after = HM::STAGE_MAP;
+  HM::Pipeline_result r = HM::run_pipeline(input, o);
+  HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
+  return r;
+}
+
+// the hex centroids, sorted: a description of a hex mesh that does not depend on numbering
+static std::vector<std::array<double, 3> > centroids(const HM::Hex_mesh& h)
+{
+  std::vector<std::array<double, 3> > c;
+  for(const auto& hex : h.hexes)
+  {
+    std::array<double, 3> s = {{0, 0, 0}};
+    for(int v : hex)
+    {
+      s[0] += h.points[v].x() / 8;
+      s[1] += h.points[v].y() / 8;
+      s[2] += h.points[v].z() / 8;
+    }
+    c.push_back(s);
+  }
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+static void test_cube()
+{
+  // unit cube, axis-aligned field: h = diag * 0.1 gives k = round(1/h) hexes per side
+  const double rel = 0.1, h = rel * std::sqrt(3.);
+  const int k = int(std::round(1. / h));
+  HM::Pipeline_result r = mapped("shape:cube", 0.1, rel);
+  HM::Extraction_info ei;
+  HM::Hex_mesh hex = HM::extract_hexahedra(r.tets, r.map, &ei);
+  HM_CHECK_EQ(long(hex.hexes.size()), long(k * k * k));
+  HM_CHECK_EQ(ei.failed_walks, 0L);
+  HM_CHECK_EQ(ei.collapsed_hexes, 0L);
+  HM_CHECK_EQ(ei.spatial_merges, 0L);
+  HM_CHECK_EQ(long(hex.points.size()), long((k + 1) * (k + 1) * (k + 1)));
+  HM::post_process(hex, r.tets, r.surface);
+  const HM::Hex_mesh_check chk = HM::check_hex_mesh(hex);
+  HM_CHECK(chk.valid);
+  const HM::Hex_quality q = HM::evaluate_hex_quality(hex, &r.surface);
+  HM_CHECK(std::abs(q.sj_min - 1) < 1e-12);
+  HM_CHECK(q.hausdorff_rel < 1e-12); // the boundary is the box
+  // every vertex is a grid point of the box: coordinates multiples of 1/k
+  double off = 0;
+  for(const HM::Point_3& p : hex.points)
+    for(double x : {p.x(), p.y(), p.z()}) off = std::max(off, std::abs(x * k - std::round(x * k)));
+  HM_CHECK(off < 1e-9);
+}
+
+static void test_box_with_hole_and_order()
+{
+  HM::Pipeline_result r = mapped("shape:box-with-hole", 0.05, 0.05);
+  HM::Extraction_info ei;
+  HM::Hex_mesh hex = HM::extract_hexahedra(r.tets, r.map, &ei);
+  // the hexes tile the parameter domain: their number is its volume (to 10%)
+  HM_CHECK(std::abs(double(hex.hexes.size()) - r.map_info.parameter_volume) <= 0.1 * r.map_info.parameter_volume);
+  HM_CHECK_EQ(ei.failed_walks, 0L);
+  HM::Post_processing_info pi;
+  HM::Hex_mesh processed = hex;
+  HM::post_process(processed, r.tets, r.surface, HM::Post_processing_options(), &pi);
+  const HM::Hex_mesh_check chk = HM::check_hex_mesh(processed);
+  hm_test::report(chk.valid, "box with a hole: valid hex mesh", __FILE__, __LINE__, chk.summary());
+  HM_CHECK_EQ(chk.euler_characteristic, 0L); // genus 1 boundary
+  const HM::Hex_quality q = HM::evaluate_hex_quality(processed, &r.surface);
+  HM_CHECK(q.hausdorff_rel <= 2e-3);
+  HM_CHECK(q.sj_min >= pi.sj_min_before - 1e-12); // smoothing never lowers the minimum
+  std::cout << "box-with-hole: " << processed.hexes.size() << " hexes, SJ min " << q.sj_min << " mean " << q.sj_mean
+            << ", Hausdorff " << q.hausdorff_rel << std::endl;
+
+  // shuffle the cells (and their per-cell map data consistently): the same hexes
+  const std::size_t n = r.tets.cells.size();
+  std::vector<int> perm(n);
+  for(std::size_t i = 0; i < n; ++i) perm[i] = int(i);
+  std::mt19937 rng(3);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<int> inv(n);
+  for(std::size_t i = 0; i < n; ++i) inv[perm[i]] = int(i);
+  HM::Tetrahedral_mesh t2 = r.tets;
+  HM::Integer_grid_map m2 = r.map;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const int o = perm[i];
+    t2.cells[i] = r.tets.cells[o];
+    t2.neighbors[i] = r.tets.neighbors[o];
+    for(int& nb : t2.neighbors[i])
+      if(nb >= 0) nb = inv[nb];
+    m2.parameters[i] = r.map.parameters[o];
+    m2.transitions[i] = r.map.transitions[o];
+    m2.translations[i] = r.map.translations[o];
+  }
+  HM::Hex_mesh hex2 = HM::extract_hexahedra(t2, m2);
+  HM_CHECK_EQ(hex2.hexes.size(), hex.hexes.size());
+  const auto c1 = centroids(hex), c2 = centroids(hex2);
+  double d = c1.size() == c2.size() ? 0 : 1;
+  for(std::size_t i = 0; i < std::min(c1.size(), c2.size()); ++i)
+    for(int k = 0; k < 3; ++k) d = std::max(d, std::abs(c1[i][k] - c2[i][k]));
+  HM_CHECK(d < 1e-12);
+}
+
+int main()
+{
+  test_cube();
+  test_box_with_hole_and_order();
+  return hm_test::finish("test_hexes");
+}
