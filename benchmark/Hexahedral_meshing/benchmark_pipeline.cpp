@@ -153,6 +153,7 @@ int main(int argc, char** argv)
   if(stop >= HM::STAGE_CORRECTION) std::printf(" %7s %9s", "fix_s", "resmoo_s");
   if(stop >= HM::STAGE_MAP)
     std::printf(" %8s %8s %6s %8s %8s %8s", "igm_s", "unknowns", "ints", "factor_s", "round_s", "flipped");
+  if(stop >= HM::STAGE_HEXES) std::printf(" %7s %7s %7s %8s", "hexes", "sj_min", "sj_mean", "hausd_e3");
   std::printf("  status\n");
   for(const std::string& m : models)
     for(double size : sizes)
@@ -185,6 +186,14 @@ int main(int argc, char** argv)
                     has ? json_number(j, "free_variables", p) : std::nan(""),
                     has ? json_number(j, "integer_variables", p) : std::nan(""), json_number(j, "map_factor_seconds"),
                     json_number(j, "map_rounding_seconds"), has ? json_number(j, "flipped_cells", p) : std::nan(""));
+      }
+      if(stop >= HM::STAGE_HEXES)
+      {
+        const std::size_t p = j.find("\"quality\": {");
+        const bool has = p != std::string::npos;
+        std::printf(" %7.0f %7.3f %7.3f %8.2f", json_number(j, "hexes"), has ? json_number(j, "sj_min", p) : std::nan(""),
+                    has ? json_number(j, "sj_mean", p) : std::nan(""),
+                    has ? 1e3 * json_number(j, "hausdorff_rel", p) : std::nan(""));
       }
       std::printf("  %s\n", r.crashed ? "crashed" : first_error(j).c_str());
       std::fflush(stdout);

@@ -22,7 +22,7 @@ add_test(NAME command_line
                  $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data
          WORKING_DIRECTORY ${HM_TEST_DIR})
 add_test(NAME verdict
-         COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality>
+         COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality> $<TARGET_FILE:hexmesh>
          WORKING_DIRECTORY ${HM_TEST_DIR})
 
 add_executable(test_frame_field test_frame_field.cpp)

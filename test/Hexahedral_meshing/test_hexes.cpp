@@ -120,8 +120,26 @@ static void test_box_with_hole_and_order()
   HM_CHECK(d < 1e-12);
 }
 
+// the cylinder: four valence-3 singular lines; the whole pipeline gives a valid hex mesh
+// (the Hausdorff distance is printed: the rims are not met within 2e-3 yet)
+static void test_cylinder()
+{
+  HM::Pipeline_options o;
+  o.hex_size = 0.05;
+  const HM::Pipeline_result r = HM::run_pipeline("shape:cylinder", o);
+  HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
+  HM_CHECK(r.report.valid);
+  const HM::Hex_mesh_check chk = HM::check_hex_mesh(r.hexes);
+  hm_test::report(chk.valid, "cylinder: valid hex mesh", __FILE__, __LINE__, chk.summary());
+  HM_CHECK_EQ(chk.euler_characteristic, 2L);
+  HM_CHECK(r.report.quality && r.report.quality->sj_min > 0);
+  std::cout << "cylinder: " << r.hexes.hexes.size() << " hexes, SJ min " << r.report.quality->sj_min << " mean "
+            << r.report.quality->sj_mean << ", Hausdorff " << r.report.quality->hausdorff_rel << std::endl;
+}
+
 int main()
 {
+  test_cylinder();
   test_cube();
   test_box_with_hole_and_order();
   return hm_test::finish("test_hexes");

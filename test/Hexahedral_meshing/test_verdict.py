@@ -176,6 +176,30 @@ def main():
     if not all(v < 0 for v in inverted):
         print("the inverted grid is not inverted everywhere")
         failures += 1
+    # the pipeline's own hex meshes: VTK must see no inverted hex, and the same minimum
+    if len(sys.argv) > 2:
+        hexmesh = os.path.abspath(sys.argv[2])
+        for model, args in (("shape:box-with-hole", []), ("shape:cylinder", ["--hex-size", "0.05"])):
+            prefix = "verdict_pipeline_" + model.split(":")[1]
+            out = subprocess.run([hexmesh, model, "-o", prefix, "--quiet"] + args, capture_output=True, text=True)
+            if out.returncode != 0:
+                print("%s: hexmesh failed (%d): %s" % (model, out.returncode, out.stderr))
+                failures += 1
+                continue
+            reader = vtk.vtkUnstructuredGridReader()
+            reader.SetFileName(prefix + ".hex.vtk")
+            reader.Update()
+            ref = vtk_scaled_jacobians(reader.GetOutput())
+            with open(prefix + ".report.json") as f:
+                rep = json.load(f)
+            if not ref or min(ref) <= 0 or len(ref) != rep["hexes"]:
+                print("%s: VTK sees %d hexes, min SJ %s" % (model, len(ref), min(ref) if ref else None))
+                failures += 1
+            elif abs(min(ref) - rep["quality"]["sj_min"]) > 1e-9:
+                print("%s: SJ min %.17g, VTK %.17g" % (model, rep["quality"]["sj_min"], min(ref)))
+                failures += 1
+            print("%-20s %5d hexes  VTK SJ min %.4f  (report %.4f)"
+                  % (model, len(ref), min(ref) if ref else float("nan"), rep["quality"]["sj_min"]))
     print("verdict comparison: %d failures" % failures)
     return 1 if failures else 0
 

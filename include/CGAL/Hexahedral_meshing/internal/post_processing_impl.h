@@ -84,35 +84,41 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
     }
   }
 
+  typedef Kernel::Triangle_3 Triangle_3;
+  typedef Kernel::Segment_3 Segment_3;
+  typedef std::vector<Triangle_3>::const_iterator Titer;
+  typedef std::vector<Segment_3>::const_iterator Siter;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, Titer> > > Ttree;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, Siter> > > Stree;
+  std::vector<Triangle_3> tris;
+  for(const auto& t : surface.triangles) tris.emplace_back(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]);
+  Ttree ttree(tris.begin(), tris.end());
+  if(!tris.empty()) ttree.accelerate_distance_queries();
+  std::vector<Segment_3> segs;
+  for(const auto& e : tets.feature_edges) segs.emplace_back(tets.points[e[0]], tets.points[e[1]]);
+  Stree stree(segs.begin(), segs.end());
+  if(!segs.empty()) stree.accelerate_distance_queries();
+  // how many ways the boundary quads at a vertex face (greedy clusters of 40 degrees):
+  // 1 on a face, 2 on a feature curve, 3 or more at a corner
+  std::vector<int> ways(nv, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    std::vector<Vector_3> dirs;
+    for(const Vector_3& n : normals[v])
+    {
+      bool found = false;
+      for(const Vector_3& d : dirs) found = found || n * d > std::cos(40. * CGAL_PI / 180.);
+      if(!found) dirs.push_back(n);
+    }
+    ways[v] = int(dirs.size());
+  }
   if(o.snap && !surface.triangles.empty())
   {
-    typedef Kernel::Triangle_3 Triangle_3;
-    typedef Kernel::Segment_3 Segment_3;
-    typedef std::vector<Triangle_3>::const_iterator Titer;
-    typedef std::vector<Segment_3>::const_iterator Siter;
-    typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, Titer> > > Ttree;
-    typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, Siter> > > Stree;
-    std::vector<Triangle_3> tris;
-    for(const auto& t : surface.triangles) tris.emplace_back(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]);
-    Ttree ttree(tris.begin(), tris.end());
-    ttree.accelerate_distance_queries();
-    std::vector<Segment_3> segs;
-    for(const auto& e : tets.feature_edges) segs.emplace_back(tets.points[e[0]], tets.points[e[1]]);
-    Stree stree(segs.begin(), segs.end());
-    if(!segs.empty()) stree.accelerate_distance_queries();
     const std::vector<Point_3> before = h.points;
     for(std::size_t v = 0; v < nv; ++v)
     {
       if(!boundary[v]) continue;
-      // how many ways the boundary quads at v face (greedy clusters of 40 degrees)
-      std::vector<Vector_3> dirs;
-      for(const Vector_3& n : normals[v])
-      {
-        bool found = false;
-        for(const Vector_3& d : dirs) found = found || n * d > std::cos(40. * CGAL_PI / 180.);
-        if(!found) dirs.push_back(n);
-      }
-      if(dirs.size() >= 3 && !tets.feature_corners.empty())
+      if(ways[v] >= 3 && !tets.feature_corners.empty())
       {
         double best = std::numeric_limits<double>::infinity();
         Point_3 q = h.points[v];
@@ -125,7 +131,7 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
         h.points[v] = q;
         ++info.snapped_to_corners;
       }
-      else if(dirs.size() >= 2 && !segs.empty())
+      else if(ways[v] >= 2 && !segs.empty())
       {
         h.points[v] = stree.closest_point(h.points[v]);
         ++info.snapped_to_features;
@@ -172,15 +178,23 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
     long moves = 0;
     for(std::size_t v = 0; v < nv; ++v)
     {
-      if(boundary[v] || neighbours[v].empty()) continue;
-      double x = 0, y = 0, z = 0;
-      for(int u : neighbours[v]) { x += h.points[u].x(); y += h.points[u].y(); z += h.points[u].z(); }
-      const double k = double(neighbours[v].size());
-      const Point_3 old = h.points[v], target(x / k, y / k, z / k);
+      if(neighbours[v].empty()) continue;
+      // interior vertices move freely; face vertices within the surface (toward the mean of
+      // their boundary neighbours, projected back); feature and corner vertices stay
+      const bool on_face = boundary[v] && ways[v] == 1 && !tris.empty();
+      if(boundary[v] && !on_face) continue;
+      double x = 0, y = 0, z = 0, k = 0;
+      for(int u : neighbours[v])
+        if(!on_face || boundary[u]) { x += h.points[u].x(); y += h.points[u].y(); z += h.points[u].z(); k += 1; }
+      if(k == 0) continue;
+      const Point_3 old = h.points[v];
+      Point_3 target(x / k, y / k, z / k);
+      if(on_face) target = ttree.closest_point(target);
       const double q0 = min_scaled_jacobian(h, hexes_of[v]);
       for(double t : {1.0, 0.5, 0.25})
       {
         h.points[v] = old + t * (target - old);
+        if(on_face && t != 1.0) h.points[v] = ttree.closest_point(h.points[v]);
         if(min_scaled_jacobian(h, hexes_of[v]) > q0 + 1e-12) { ++moves; break; }
         h.points[v] = old;
       }
