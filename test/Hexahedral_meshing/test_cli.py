@@ -137,6 +137,20 @@ def main():
             vtk = f.read()
         check(int(vtk.split("CELLS ")[1].split()[0]) == k ** 3, "hex.vtk has every hex")
 
+        # --- determinism: the same input twice, and with --threads 2, gives byte-identical files
+        outs = []
+        for tag, extra in (("a", []), ("b", []), ("t2", ["--threads", "2"])):
+            pre = os.path.join(work, "det_" + tag)
+            r = run(hexmesh, ["shape:box-with-hole", "-o", pre, "--quiet"] + extra, work)
+            check(r.returncode == 0, "determinism run %s: exit %d: %s" % (tag, r.returncode, r.stderr))
+            outs.append(pre)
+        for ext in (".tets.mesh", ".singularities.vtk", ".hex.mesh", ".hex.vtk"):
+            blobs = []
+            for pre in outs:
+                with open(pre + ext, "rb") as f:
+                    blobs.append(f.read())
+            check(len(blobs[0]) > 0 and blobs[0] == blobs[1] == blobs[2], "byte-identical %s across runs and threads" % ext)
+
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")
         r = run(hexmesh, [elk, "-o", os.path.join(work, "elk"), "--stop-after", "tets", "--quiet"], work)
