@@ -1,0 +1,20 @@
+# libFuzzer targets for the readers; built by run_fuzzers.sh with clang (not part of the
+# main build).  Header-only: each target compiles just the I/O it fuzzes.
+cmake_minimum_required(VERSION 3.16)
+project(Hexahedral_meshing_fuzz CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(HM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
+foreach(target IN ITEMS "off;.off;0" "obj;.obj;0" "stl;.stl;0" "ply;.ply;0"
+                        "medit;.mesh;1" "vtk;.vtk;1" "hex_medit;.mesh;2" "hex_vtk;.vtk;2")
+  list(GET target 0 name)
+  list(GET target 1 ext)
+  list(GET target 2 kind)
+  add_executable(fuzz_${name} fuzz_reader.cpp)
+  target_include_directories(fuzz_${name} PRIVATE ${HM_ROOT}/include)
+  target_link_libraries(fuzz_${name} PRIVATE CGAL::CGAL Eigen3::Eigen)
+  target_compile_definitions(fuzz_${name} PRIVATE HM_FUZZ_EXT="${ext}" HM_FUZZ_KIND=${kind})
+  target_compile_options(fuzz_${name} PRIVATE -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
