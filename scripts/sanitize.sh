@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own
-# build directory (build-asan/).  Slower than scripts/test.sh (about 3x); not part of CI's
-# default run.  Any sanitizer report fails the run (halt_on_error).
+# build directory (build-asan/).  Much slower than scripts/test.sh (the build about 15 min,
+# the tests about 25 min on 2 cores); not part of CI's default run.  Any sanitizer report fails the run (halt_on_error).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${BUILD_DIR:-$ROOT/build-asan}
