@@ -306,6 +306,7 @@ inline Volume_mesh_data read_vtk(const std::string& text, const std::string& fil
     {
       long long np;
       if(n < 3 || !parse_int64(tok[1], np)) c.fail(PARSE_ERROR, "invalid POINTS line");
+      check_volume_count(c, np, 3, "points"); // before 3 * np can overflow
       vtk_read_numbers(c, binary, tok[2], 3 * np, buf, "point coordinates");
       d.points.reserve(std::size_t(np));
       for(long long i = 0; i < np; ++i)
