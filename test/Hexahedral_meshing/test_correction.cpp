@@ -2,6 +2,7 @@
 // hand-built configurations (a zigzag staircase, two crossing sheets that make a compound
 // edge, a compound loop that cannot be split), the corrected models, operation counts.
 
+#include "test_meshes.h"
 #include "test_support.h"
 
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
@@ -23,39 +24,8 @@ typedef HM::Point_3 Point_3;
 
 static const std::string data_dir = HM_DATA_DIR;
 
-static Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  return q.toRotationMatrix();
-}
-
-// the Kuhn subdivision of [0,n]^3 (6 tets per unit cube), identity frames and matchings
-static HM::Tetrahedral_mesh kuhn_cube(int n)
-{
-  HM::Tetrahedral_mesh m;
-  auto id = [n](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      for(int k = 0; k <= n; ++k) m.points.emplace_back(i, j, k);
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-      for(int k = 0; k < n; ++k)
-        for(const auto& p : perms)
-        {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for(int s = 0; s < 3; ++s) { c[p[s]] += 1; t[s + 1] = id(c[0], c[1], c[2]); }
-          m.cells.push_back(t);
-        }
-  HM::prepare_tetrahedral_mesh(m);
-  m.frames.assign(m.cells.size(), Eigen::Matrix3d::Identity());
-  HM::compute_matchings(m);
-  return m;
-}
+using hm_test::kuhn_cube;
+using hm_test::random_rotation;
 
 // the interior facets lying in the plane coordinate `axis` = `value` whose centroid passes
 // `inside`, each seen from its cell on the lower side

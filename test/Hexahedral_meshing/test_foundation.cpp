@@ -3,6 +3,7 @@
 // (Mesh_3 is tested in test_tetrahedralize.cpp; the Verdict comparison and the command
 // line in the Python tests.)
 
+#include "test_meshes.h"
 #include "test_support.h"
 
 #include <CGAL/Hexahedral_meshing/Octahedral_group.h>
@@ -42,13 +43,7 @@ static void write_text(const std::string& name, const std::string& content)
 }
 
 // --------------------------------------------------------------------- octahedral group
-static Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  return q.toRotationMatrix();
-}
+using hm_test::random_rotation;
 
 static void test_octahedral_group()
 {
@@ -376,31 +371,7 @@ static void test_bad_surfaces()
 
 // --------------------------------------------------------------------- tet meshes
 // A cube [0,n]^3 split into 6 tets per unit cube (Kuhn subdivision: conforming).
-static HM::Tetrahedral_mesh kuhn_cube(int n)
-{
-  HM::Tetrahedral_mesh m;
-  auto id = [n](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      for(int k = 0; k <= n; ++k) m.points.emplace_back(i, j, k);
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-      for(int k = 0; k < n; ++k)
-        for(const auto& p : perms)
-        {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for(int s = 0; s < 3; ++s)
-          {
-            c[p[s]] += 1;
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          m.cells.push_back(t);
-        }
-  return m;
-}
+static HM::Tetrahedral_mesh kuhn_cube(int n) { return hm_test::kuhn_cube_raw(n); }
 
 static void test_tet_checks()
 {

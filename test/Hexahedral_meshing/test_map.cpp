@@ -9,6 +9,7 @@
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 
+#include "test_meshes.h"
 #include "test_support.h"
 
 #include <Eigen/Geometry>
@@ -21,43 +22,8 @@ namespace HM = CGAL::Hexahedral_meshing;
 typedef HM::Octahedral_group G;
 static const std::string data_dir = HM_DATA_DIR;
 
-static Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> n;
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  return q.normalized().toRotationMatrix();
-}
-
-// a cube [0,n]^3 of 6 n^3 Kuhn tets, rotated by Q, with the frame field Q (axis-aligned
-// to the cube)
-static HM::Tetrahedral_mesh kuhn_cube(int n, const Eigen::Matrix3d& Q)
-{
-  HM::Tetrahedral_mesh m;
-  auto id = [n](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      for(int k = 0; k <= n; ++k)
-      {
-        const Eigen::Vector3d p = Q * Eigen::Vector3d(i, j, k);
-        m.points.emplace_back(p[0], p[1], p[2]);
-      }
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-      for(int k = 0; k < n; ++k)
-        for(const auto& p : perms)
-        {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for(int s = 0; s < 3; ++s) { c[p[s]] += 1; t[s + 1] = id(c[0], c[1], c[2]); }
-          m.cells.push_back(t);
-        }
-  HM::prepare_tetrahedral_mesh(m);
-  m.frames.assign(m.cells.size(), Q);
-  HM::compute_matchings(m);
-  return m;
-}
+using hm_test::kuhn_cube;
+using hm_test::random_rotation;
 
 // the cube with an axis-aligned field and h = side / n: the map is x -> x / h up to an
 // integer translation, every corner exactly (to 1e-9), n^3 units of parameter volume

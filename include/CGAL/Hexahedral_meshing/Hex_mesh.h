@@ -29,6 +29,13 @@ struct Hex_mesh
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_hexes() const { return hexes.size(); }
+  /// the eight corner points of hex h
+  std::array<Point_3, 8> corners(std::size_t h) const
+  {
+    std::array<Point_3, 8> p;
+    for(int i = 0; i < 8; ++i) p[i] = points[hexes[h][i]];
+    return p;
+  }
 
   /// the six quads of a hex (local corners), each ordered so that its normal
   /// `(p2 - p0) x (p3 - p1)` points out of a positively oriented hex

@@ -67,6 +67,15 @@ struct Integer_grid_map
   std::vector<std::array<std::int8_t, 4> > boundary_axes;
 };
 
+namespace internal {
+// the orientation of a cell in parameter space (exact predicate on its corner parameters)
+inline CGAL::Orientation parameter_orientation(const std::array<Eigen::Vector3d, 4>& u)
+{
+  return CGAL::orientation(Point_3(u[0][0], u[0][1], u[0][2]), Point_3(u[1][0], u[1][1], u[1][2]),
+                           Point_3(u[2][0], u[2][1], u[2][2]), Point_3(u[3][0], u[3][1], u[3][2]));
+}
+} // namespace internal
+
 /// \ingroup PkgHexahedralMeshingRef
 /// Figures of `compute_integer_grid_map()`.
 struct Map_info

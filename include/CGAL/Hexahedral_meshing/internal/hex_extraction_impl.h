@@ -59,13 +59,6 @@ inline std::array<CGAL::Orientation, 4> barycentric_signs(const Integer_grid_map
   return s;
 }
 
-inline bool positive_in_parameter_space(const Integer_grid_map& map, int c)
-{
-  const auto& U = map.parameters[c];
-  return CGAL::orientation(Point_3(U[0][0], U[0][1], U[0][2]), Point_3(U[1][0], U[1][1], U[1][2]),
-                           Point_3(U[2][0], U[2][1], U[2][2]), Point_3(U[3][0], U[3][1], U[3][2])) == CGAL::POSITIVE;
-}
-
 // The point p of cell c lies on the simplex spanned by the corners whose barycentric sign
 // is positive; its copies are in the cells around that simplex, reached through facets
 // that contain it.  The canonical copy is the smallest (cell, point) of them.
@@ -166,7 +159,7 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
   const int nc = int(m.number_of_cells());
   CGAL_precondition(map.parameters.size() == std::size_t(nc));
   std::vector<char> positive(nc);
-  for(int c = 0; c < nc; ++c) positive[c] = positive_in_parameter_space(map, c);
+  for(int c = 0; c < nc; ++c) positive[c] = parameter_orientation(map.parameters[c]) == CGAL::POSITIVE;
 
   // ---- vertices: integer points, one per canonical copy
   std::map<Grid_key, int> vertex_of;

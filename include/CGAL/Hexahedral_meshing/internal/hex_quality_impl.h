@@ -81,13 +81,6 @@ inline const std::array<int, 2>& faces_of_edge(int e)
   return table[e];
 }
 
-inline std::array<Point_3, 8> hex_corners(const Hex_mesh& m, std::size_t h)
-{
-  std::array<Point_3, 8> p;
-  for(int i = 0; i < 8; ++i) p[i] = m.points[m.hexes[h][i]];
-  return p;
-}
-
 // A quad as its cycle rotated to start at its smallest vertex.
 inline std::array<int, 4> canonical_quad(const std::array<int, 4>& q)
 {
@@ -214,7 +207,7 @@ CGAL_HM_INLINE Hex_mesh_check check_hex_mesh(const Hex_mesh& m)
   }
   if(r.repeated_vertex_hexes) return r;
   for(std::size_t h = 0; h < m.hexes.size(); ++h)
-    if(!is_positively_oriented(internal::hex_corners(m, h)) && r.inverted_hexes++ == 0)
+    if(!is_positively_oriented(m.corners(h)) && r.inverted_hexes++ == 0)
       problem("hexahedron " + std::to_string(h) + " is inverted or degenerate");
 
   // quads: one or two hexes, opposite orientations
@@ -375,7 +368,7 @@ CGAL_HM_INLINE Hex_quality evaluate_hex_quality(const Hex_mesh& m, const Triangl
   std::size_t below = 0;
   for(std::size_t h = 0; h < m.hexes.size(); ++h)
   {
-    const std::array<Point_3, 8> p = hex_corners(m, h);
+    const std::array<Point_3, 8> p = m.corners(h);
     const double sj = scaled_jacobian(p);
     q.scaled_jacobians[h] = sj;
     q.sj_min = (std::min)(q.sj_min, sj);

@@ -187,8 +187,6 @@ public:
 
   bool eliminated(int v) const { return eliminated_[v] != 0; }
   const Expression& expression(int v) const { return expr_[v]; }
-  // a variable that occurs in no dependent expression
-  bool occurs(int v) const { return !occurrences_[v].empty(); }
 
 private:
   static void normalize(std::vector<Term>& t)
@@ -242,13 +240,6 @@ inline int aligned_axis(OG::Element P, int r)
   for(int j = 0; j < 3; ++j)
     if(M[r][j] != 0) return j;
   return r;
-}
-
-// orientation of a tet in parameter space, exact
-inline CGAL::Orientation parameter_orientation(const std::array<Eigen::Vector3d, 4>& u)
-{
-  return CGAL::orientation(Point_3(u[0][0], u[0][1], u[0][2]), Point_3(u[1][0], u[1][1], u[1][2]),
-                           Point_3(u[2][0], u[2][1], u[2][2]), Point_3(u[3][0], u[3][1], u[3][2]));
 }
 
 // R^T x for a signed permutation R (exact)

@@ -24,17 +24,10 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
 
-inline std::array<Point_3, 8> hex_corners(const Hex_mesh& h, int i)
-{
-  std::array<Point_3, 8> p;
-  for(int k = 0; k < 8; ++k) p[k] = h.points[h.hexes[i][k]];
-  return p;
-}
-
 inline double min_scaled_jacobian(const Hex_mesh& h, const std::vector<int>& hexes)
 {
   double q = std::numeric_limits<double>::infinity();
-  for(int i : hexes) q = (std::min)(q, scaled_jacobian(hex_corners(h, i)));
+  for(int i : hexes) q = (std::min)(q, scaled_jacobian(h.corners(std::size_t(i))));
   return q;
 }
 
@@ -54,23 +47,24 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
   info.sj_min_before = nh ? min_scaled_jacobian(h, all) : 0;
 
   // boundary quads: the faces in one hex; their outward normals at their vertices
-  std::map<std::array<int, 4>, std::pair<int, int> > faces;
-  std::map<std::array<int, 4>, int> count;
+  // quad (sorted vertices) -> (hex, face) of its last occurrence and its number of hexes
+  std::map<std::array<int, 4>, std::pair<std::pair<int, int>, int> > quads;
   for(std::size_t i = 0; i < nh; ++i)
     for(int f = 0; f < 6; ++f)
     {
       std::array<int, 4> k;
       for(int j = 0; j < 4; ++j) k[j] = h.hexes[i][Hex_mesh::face_local_vertices(f)[j]];
       std::sort(k.begin(), k.end());
-      ++count[k];
-      faces[k] = {int(i), f};
+      auto& q = quads[k];
+      q.first = {int(i), f};
+      ++q.second;
     }
   std::vector<std::vector<Vector_3> > normals(nv);
   std::vector<char> boundary(nv, 0);
-  for(const auto& [k, n] : count)
+  for(const auto& [k, q] : quads)
   {
-    if(n != 1) continue;
-    const auto [i, f] = faces[k];
+    if(q.second != 1) continue;
+    const auto [i, f] = q.first;
     const auto& l = Hex_mesh::face_local_vertices(f);
     const Point_3* p[4];
     for(int j = 0; j < 4; ++j) p[j] = &h.points[h.hexes[i][l[j]]];
@@ -147,7 +141,7 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
     {
       std::size_t undone = 0;
       for(std::size_t i = 0; i < nh; ++i)
-        if(!is_positively_oriented(hex_corners(h, int(i))))
+        if(!is_positively_oriented(h.corners(i)))
           for(int v : h.hexes[i])
             if(!(h.points[v] == before[v]))
             {
