@@ -138,6 +138,11 @@ int main(int argc, char** argv)
         if(n < 1 || n > 1024) throw Bad_argument{"--threads must be between 1 and 1024"};
         options.threads = int(n);
       }
+      else if(a == "--max-memory")
+      {
+        options.memory_limit_mb = parse_real(a, next); ++i;
+        if(!(options.memory_limit_mb > 0)) throw Bad_argument{"--max-memory must be a positive number of MiB"};
+      }
       else if(a == "--stop-after")
       {
         if(!next) throw Bad_argument{a + " needs a value"};

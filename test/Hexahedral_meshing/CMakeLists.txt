@@ -17,9 +17,15 @@ find_program(HM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT HM_DEBIAN_PYTHON)
   find_program(HM_DEBIAN_PYTHON python3)
 endif()
+# AddressSanitizer's shadow memory and quarantine multiply the resident memory (about 3x):
+# the test's memory bound scales by this factor in the sanitizer build (scripts/sanitize.sh)
+set(HM_MEMORY_SCALE 1)
+if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO}" MATCHES "sanitize=address")
+  set(HM_MEMORY_SCALE 4)
+endif()
 add_test(NAME command_line
          COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
-                 $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data
+                 $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data ${HM_MEMORY_SCALE}
          WORKING_DIRECTORY ${HM_TEST_DIR})
 add_test(NAME verdict
          COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality> $<TARGET_FILE:hexmesh>

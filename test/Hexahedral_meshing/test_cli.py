@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Tests of the `hexmesh` command line.
 
-Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR
+Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR [MEMORY_SCALE]
 
 - every file of BAD_INPUT_DIR (and a missing file) is refused with exit code 2, a one-line
   message on stderr, and no output file;
@@ -9,6 +9,8 @@ Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR
 - a run that stops after a stage exits 0 and writes the tet mesh and a report with every
   documented field; a run asking for a stage that does not exist yet exits 3 and says so
   in the report; a tet mesh written by hexmesh is accepted as input;
+- inputs estimated to need more memory than the limit are refused up front (exit 2), and
+  the estimate bounds the peak memory of real runs (times MEMORY_SCALE, 4 under ASan);
 - the self-intersecting elk is refused without --repair (the message names --repair) and
   meshed with it.
 """
@@ -36,8 +38,17 @@ def run(hexmesh, args, cwd):
     return subprocess.run([hexmesh] + args, capture_output=True, text=True, cwd=cwd, timeout=600)
 
 
+def peak_memory_mib(hexmesh, args, cwd):
+    """exit code and peak resident memory (MiB) of one hexmesh run"""
+    p = subprocess.Popen([hexmesh] + args, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(p.pid, 0)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    return p.returncode, usage.ru_maxrss / 1024.
+
+
 def main():
     hexmesh, bad_dir, data_dir = (os.path.abspath(a) for a in sys.argv[1:4])
+    memory_scale = float(sys.argv[4]) if len(sys.argv) > 4 else 1.0
     work = tempfile.mkdtemp(prefix="hexmesh_cli_")
     try:
         # --- bad input: exit 2, one line naming the problem, nothing written
@@ -63,7 +74,7 @@ def main():
         check(r.returncode == 0 and "Usage" in r.stdout and "--stop-after" in r.stdout, "--help")
         for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
                      ["--hex-size", "-1"], ["--feature-angle", "400"], ["--stop-after", "never"],
-                     ["--threads", "0"], ["a.off", "b.off"]):
+                     ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"]):
             r = run(hexmesh, args, work)
             check(r.returncode == 2 and r.stderr.strip(), "options %s: exit %d" % (args, r.returncode))
             check(not os.listdir(work), "options %s wrote files" % args)
@@ -150,6 +161,27 @@ def main():
                 with open(pre + ext, "rb") as f:
                     blobs.append(f.read())
             check(len(blobs[0]) > 0 and blobs[0] == blobs[1] == blobs[2], "byte-identical %s across runs and threads" % ext)
+
+        # --- limits: what cannot fit is refused before meshing (a run that started would not
+        # end: a billion tets), with exit 2, the estimate in the message, and nothing written
+        out_dir = os.path.join(work, "limit_out")
+        os.makedirs(out_dir)
+        for args, what in ((["shape:cube", "--tet-size", "0.0005"], "a billion tets"),
+                           (["shape:cube", "--max-memory", "20"], "a 20 MiB limit"),
+                           ([prefix + ".tets.mesh", "--max-memory", "1"], "a tet mesh over a 1 MiB limit")):
+            r = run(hexmesh, args + ["-o", os.path.join(out_dir, "x"), "--quiet"], work)
+            check(r.returncode == 2 and "MiB of memory" in r.stderr and "--max-memory" in r.stderr,
+                  "%s refused up front: exit %d: %s" % (what, r.returncode, r.stderr.strip()))
+            check(os.listdir(out_dir) == [], "%s: files written: %s" % (what, os.listdir(out_dir)))
+        # the estimate bounds what a run really uses
+        for model in ("shape:cylinder", os.path.join(data_dir, "fandisk.off")):
+            pre = os.path.join(work, "mem_" + os.path.basename(model).replace(":", "_"))
+            code, peak = peak_memory_mib(hexmesh, [model, "-o", pre, "--stop-after", "map", "--quiet"], work)
+            with open(pre + ".report.json") as f:
+                rep = json.load(f)
+            est = rep["details"]["estimated_memory_mb"]
+            print("%s: peak %.0f MiB, estimated %.0f MiB" % (model, peak, est))
+            check(rep["map"] is not None and peak <= memory_scale * est, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")

@@ -22,6 +22,7 @@
 #include <CGAL/Hexahedral_meshing/hex_extraction.h>
 #include <CGAL/Hexahedral_meshing/post_processing.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
+#include <CGAL/Hexahedral_meshing/memory_estimate.h>
 
 #include <functional>
 #include <string>
@@ -74,6 +75,10 @@ struct Pipeline_options
   Post_processing_options post_processing;
   /// last stage to run
   Stage stop_after = STAGE_HEXES;
+  /// memory the run may use, in MiB; 0 = what the machine has available
+  /// (`available_memory_bytes()`).  Inputs whose estimated need (`estimate_pipeline_memory()`)
+  /// exceeds it are refused before meshing with `INPUT_TOO_LARGE`.
+  double memory_limit_mb = 0;
   /// worker threads for the parallel loops (1 = sequential; results do not depend on it)
   int threads = 1;
   /// called after every stage with its name, its wall-clock seconds and a one-line summary

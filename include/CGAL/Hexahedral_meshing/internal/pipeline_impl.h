@@ -17,7 +17,9 @@
 #include <CGAL/assertions.h>
 #include <CGAL/exceptions.h>
 
+#include <cmath>
 #include <new>
+#include <sys/stat.h>
 #include <sstream>
 
 namespace CGAL {
@@ -31,6 +33,15 @@ inline std::string fixed(double x, int digits)
   s.precision(digits);
   s << x;
   return s.str();
+}
+
+/// throws INPUT_TOO_LARGE when `bytes` exceed the memory limit of the run
+inline void check_memory(const std::string& what, double bytes, double limit_bytes, const std::string& remedy)
+{
+  if(bytes > limit_bytes)
+    throw Error(INPUT_TOO_LARGE, what + " need an estimated " + std::to_string(long((std::min)(bytes, 1e18) / (1 << 20))) +
+                                   " MiB of memory, more than the " + std::to_string(long(limit_bytes / (1 << 20))) +
+                                   " MiB available (" + remedy + ", or --max-memory MIB to change the limit)");
 }
 
 } // namespace internal
@@ -52,6 +63,10 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       throw Error(INVALID_ARGUMENT, "hex size must be in (0, 1] (relative to the bounding-box diagonal)");
     if(o.threads < 1)
       throw Error(INVALID_ARGUMENT, "the number of threads must be at least 1");
+    if(!(o.memory_limit_mb >= 0))
+      throw Error(INVALID_ARGUMENT, "the memory limit must be a non-negative number of MiB");
+    // refuse what cannot fit before allocating it, rather than being killed half-way
+    const double memory_limit = o.memory_limit_mb > 0 ? o.memory_limit_mb * (1 << 20) : available_memory_bytes();
 
     // ---- tets
     CGAL::Real_timer timer;
@@ -61,6 +76,11 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     {
       Triangle_soup soup = analytic ? make_analytic_shape(input.substr(6)) : IO::read_surface(input);
       rep.warnings.insert(rep.warnings.end(), soup.warnings.begin(), soup.warnings.end());
+      const double expected_tets = estimate_number_of_tets(soup, o.tetrahedralization.tet_size);
+      rep.details.emplace_back("estimated_tets", expected_tets);
+      internal::check_memory(input + ": about " + std::to_string(long(std::min(expected_tets, 1e18))) +
+                               " tets at tet size " + internal::fixed(o.tetrahedralization.tet_size, 4),
+                             estimate_pipeline_memory(expected_tets), memory_limit, "use a larger --tet-size");
       Tetrahedralization_info info;
       r.tets = tetrahedralize(soup, o.tetrahedralization, &info);
       rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
@@ -72,12 +92,21 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     }
     else if(IO::is_volume_mesh_file(input))
     {
+      // the reader holds the text and the parsed mesh: about three times the file's size
+      struct stat st;
+      if(::stat(input.c_str(), &st) == 0)
+        internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
+                               3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
       r.tets = IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings);
+      internal::check_memory(input + ": " + std::to_string(r.tets.number_of_cells()) + " tets",
+                             estimate_pipeline_memory(double(r.tets.number_of_cells())), memory_limit, "use a coarser tet mesh");
       r.surface = boundary_surface(r.tets);
     }
     else
       throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
     const double t_tets = timer.time();
+    rep.details.emplace_back("estimated_memory_mb", estimate_pipeline_memory(double(r.tets.number_of_cells())) / (1 << 20));
+    if(std::isfinite(memory_limit)) rep.details.emplace_back("memory_limit_mb", memory_limit / (1 << 20));
     rep.tets = long(r.tets.number_of_cells());
     rep.tet_vertices = long(r.tets.number_of_vertices());
     const std::pair<double, double> dihedral = dihedral_angle_range(r.tets);
