@@ -119,6 +119,24 @@ inline double available_memory_bytes()
   return avail;
 }
 
+/// \ingroup PkgHexahedralMeshingRef
+/// the peak resident memory of this process so far, in bytes (`VmHWM` of
+/// `/proc/self/status`); 0 where it cannot be read
+inline double peak_resident_memory_bytes()
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while(std::getline(in, line))
+    if(line.compare(0, 6, "VmHWM:") == 0)
+    {
+      std::istringstream is(line.substr(6));
+      double kb = 0;
+      is >> kb;
+      return kb * 1024.;
+    }
+  return 0;
+}
+
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 

@@ -322,7 +322,28 @@ CGAL_HM_INLINE double hausdorff_distance(const Triangle_soup& a, const Triangle_
   auto one_sided = [spacing](const Triangle_soup& from, const Triangle_soup& to) {
     std::vector<Triangle_3> tris;
     tris.reserve(to.triangles.size());
-    for(const auto& t : to.triangles) tris.emplace_back(to.points[t[0]], to.points[t[1]], to.points[t[2]]);
+    // long triangles (an analytic shape's few slivers) are cut into k x k pieces of the same
+    // plane: the distance is unchanged, and the tree's boxes stop overlapping everywhere
+    const double longest = 16 * spacing;
+    for(const auto& t : to.triangles)
+    {
+      const Point_3 &p = to.points[t[0]], &q = to.points[t[1]], &r = to.points[t[2]];
+      const double l = std::sqrt((std::max)({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r),
+                                             CGAL::squared_distance(r, p)}));
+      const int k = (std::min)((std::max)(int(std::ceil(l / longest)), 1), 256);
+      if(k == 1) { tris.emplace_back(p, q, r); continue; }
+      auto at = [&](int i, int j) {
+        const double u = double(i) / k, w = double(j) / k, s = 1. - u - w;
+        return Point_3(s * p.x() + u * q.x() + w * r.x(), s * p.y() + u * q.y() + w * r.y(),
+                       s * p.z() + u * q.z() + w * r.z());
+      };
+      for(int i = 0; i < k; ++i)
+        for(int j = 0; i + j < k; ++j)
+        {
+          tris.emplace_back(at(i, j), at(i + 1, j), at(i, j + 1));
+          if(i + j + 2 <= k) tris.emplace_back(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+    }
     if(tris.empty()) return std::numeric_limits<double>::infinity();
     Tree tree(tris.begin(), tris.end());
     tree.accelerate_distance_queries();
@@ -333,20 +354,33 @@ CGAL_HM_INLINE double hausdorff_distance(const Triangle_soup& a, const Triangle_
       if(used[v]) d2 = (std::max)(d2, CGAL::to_double(tree.squared_distance(from.points[v])));
     for(const auto& t : from.triangles)
     {
-      const Point_3 &p = from.points[t[0]], &q = from.points[t[1]], &r = from.points[t[2]];
-      double l = std::sqrt((std::max)({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r),
-                                       CGAL::squared_distance(r, p)}));
-      int k = int(std::ceil(l / spacing));
-      k = (std::min)((std::max)(k, 1), 256);
-      for(int i = 0; i <= k; ++i)
-        for(int j = 0; i + j <= k; ++j)
+      // rows parallel to the longest edge a-b, from it to the opposite vertex c, samples
+      // `spacing` apart along each row and between rows: about area / spacing^2 samples
+      // however thin the triangle (a k x k grid would put k^2 samples on a sliver)
+      const Point_3* v[3] = {&from.points[t[0]], &from.points[t[1]], &from.points[t[2]]};
+      int e = 0;
+      for(int i = 1; i < 3; ++i)
+        if(CGAL::squared_distance(*v[i], *v[(i + 1) % 3]) > CGAL::squared_distance(*v[e], *v[(e + 1) % 3])) e = i;
+      const Point_3 &a = *v[e], &b = *v[(e + 1) % 3], &c = *v[(e + 2) % 3];
+      const double base = std::sqrt(CGAL::squared_distance(a, b));
+      if(!(base > 0)) continue;
+      const double height = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length()) / base;
+      const int rows = (std::min)((std::max)(int(std::ceil(height / spacing)), 1), 4096);
+      Point_3 hint = tree.closest_point(a);
+      for(int r = 0; r <= rows; ++r)
+      {
+        const double s = double(r) / rows;
+        const Point_3 x0 = a + s * (c - a), x1 = b + s * (c - b);
+        const int n = (std::min)((std::max)(int(std::ceil(base * (1 - s) / spacing)), 1), 4096);
+        for(int i = 0; i <= n; ++i)
         {
-          if((i == 0 && j == 0) || i == k || j == k) continue; // the corners are vertices
-          const double u = double(i) / k, w = double(j) / k, s = 1. - u - w;
-          Point_3 x(s * p.x() + u * q.x() + w * r.x(), s * p.y() + u * q.y() + w * r.y(),
-                    s * p.z() + u * q.z() + w * r.z());
-          d2 = (std::max)(d2, CGAL::to_double(tree.squared_distance(x)));
+          if(r == rows && i > 0) break; // the row at c is a single point
+          const Point_3 x = x0 + (double(i) / n) * (x1 - x0);
+          // consecutive samples are close: the previous closest point is a good hint
+          hint = tree.closest_point(x, hint);
+          d2 = (std::max)(d2, CGAL::squared_distance(x, hint));
         }
+      }
     }
     return std::sqrt(d2);
   };

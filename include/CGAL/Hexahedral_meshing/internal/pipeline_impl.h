@@ -54,6 +54,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
   rep.stop_after = stage_name(o.stop_after);
   auto finish_stage = [&](Stage s, double seconds, const std::string& summary) {
     rep.stages.emplace_back(stage_name(s), seconds);
+    // the process's peak so far: the increase over the previous stage is this stage's own
+    rep.details.emplace_back(std::string("peak_memory_mb_after_") + stage_name(s),
+                             peak_resident_memory_bytes() / (1 << 20));
     r.completed = int(s);
     if(o.progress) o.progress(stage_name(s), seconds, summary);
   };
@@ -256,7 +259,10 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       Extraction_info ei;
       r.hexes = extract_hexahedra(r.tets, r.map, &ei);
       Post_processing_info pi;
+      CGAL::Real_timer post_timer;
+      post_timer.start();
       post_process(r.hexes, r.tets, r.surface, o.post_processing, &pi);
+      rep.details.emplace_back("post_processing_seconds", post_timer.time());
       rep.details.emplace_back("extraction_grid_points", double(ei.grid_points));
       rep.details.emplace_back("extraction_failed_walks", double(ei.failed_walks));
       rep.details.emplace_back("extraction_collapsed_hexes", double(ei.collapsed_hexes));
@@ -272,7 +278,10 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.hex_vertices = long(r.hexes.number_of_vertices());
       if(r.hexes.hexes.empty())
         throw Error(EXTRACTION_FAILED, "hex extraction produced no hexahedron (is the hex size larger than the model?)");
+      CGAL::Real_timer quality_timer;
+      quality_timer.start();
       const Hex_quality q = evaluate_hex_quality(r.hexes, &r.surface);
+      rep.details.emplace_back("quality_seconds", quality_timer.time());
       rep.quality = Quality_summary{q.sj_min, q.sj_mean, q.edge_ratio_mean, q.dihedral_min_deg, q.dihedral_max_deg,
                                     q.hausdorff_rel, q.regular_vertex_fraction};
       const Hex_mesh_check chk = check_hex_mesh(r.hexes);
