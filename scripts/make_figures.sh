@@ -19,4 +19,20 @@ hexes() { xvfb-run -a /usr/bin/python3 "$ROOT/scripts/render_hexes.py" "$@"; }
 hexes "$TMP/cylhex.hex.vtk" "$FIG/cylinder_hexes.png" --cut 0.55 --azimuth 60 --elevation 35
 "$BIN/hexmesh" shape:box-with-hole -o "$TMP/boxhex" --quiet
 hexes "$TMP/boxhex.hex.vtk" "$FIG/box_with_hole_hexes.png" --cut 0.7 --azimuth 30 --elevation 35
+"$BIN/hexmesh" shape:torus -o "$TMP/torus" --stop-after correction --quiet
+render "$TMP/torus" "$FIG/torus_singularities.png" --stage 1 --azimuth 20 --elevation 50
+"$BIN/hexmesh" "$ROOT/data/elk.off" --repair -o "$TMP/elk" --stop-after singularities --quiet
+render "$TMP/elk" "$FIG/elk_singularities.png" --azimuth 30 --elevation 20
+"$BIN/hexmesh" shape:box-with-hole -o "$TMP/box" --stop-after correction --quiet
+render "$TMP/box" "$FIG/box_with_hole_singularities.png" --stage 1 --azimuth 30 --elevation 35
+"$BIN/hexmesh" shape:cube -o "$TMP/cubehex" --quiet
+hexes "$TMP/cubehex.hex.vtk" "$FIG/cube_hexes.png" --cut 0.6 --azimuth 30 --elevation 30
+# the same tet mesh split into hexes by gmsh (as benchmark/compare_gmsh.py does), for comparison
+if command -v gmsh > /dev/null; then
+  printf '%s\n' "Merge \"$TMP/cylhex.tets.mesh\";" "Mesh.SubdivisionAlgorithm = 2;" "Mesh.SecondOrderLinear = 1;" \
+         "RefineMesh;" "Mesh.Format = 16;" "Mesh.SaveAll = 1;" "Save \"$TMP/cylgmsh.vtk\";" > "$TMP/gmsh.geo"
+  gmsh "$TMP/gmsh.geo" -0 -v 1
+  hexes "$TMP/cylgmsh.vtk" "$FIG/cylinder_gmsh_hexes.png" --cut 0.55 --azimuth 60 --elevation 35 --sj-min 0
+  hexes "$TMP/cylhex.hex.vtk" "$FIG/cylinder_hexes_sj0.png" --cut 0.55 --azimuth 60 --elevation 35 --sj-min 0
+fi
 echo "figures written to $FIG"

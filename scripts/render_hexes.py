@@ -4,8 +4,10 @@ xvfb-run): the hexes whose centre lies on the kept side of the plane, their face
 by the scaled Jacobian of their hex (VTK's vtkMeshQuality), edges drawn.
 
 Usage: xvfb-run -a python3 scripts/render_hexes.py MESH.hex.vtk OUT.png [--cut X] [--axis 0|1|2]
-       [--azimuth DEG] [--elevation DEG]
---cut is the fraction of the bounding box (along --axis) that is kept (default 0.6).
+       [--azimuth DEG] [--elevation DEG] [--sj-min X]
+--cut is the fraction of the bounding box (along --axis) that is kept (default 0.6); colours
+run from red at --sj-min (default 0.5) to green at 1.  Cells other than hexahedra (the
+boundary quads and lines gmsh writes) are left out.
 """
 import argparse
 
@@ -20,6 +22,7 @@ def main():
     ap.add_argument("--axis", type=int, default=0)
     ap.add_argument("--azimuth", type=float, default=30)
     ap.add_argument("--elevation", type=float, default=25)
+    ap.add_argument("--sj-min", type=float, default=0.5)
     a = ap.parse_args()
 
     reader = vtk.vtkUnstructuredGridReader()
@@ -36,6 +39,8 @@ def main():
     limit = lo + a.cut * (hi - lo)
     ids = vtk.vtkIdTypeArray()
     for c in range(q.GetNumberOfCells()):
+        if q.GetCellType(c) != vtk.VTK_HEXAHEDRON:
+            continue
         pts = q.GetCell(c).GetPoints()
         centre = sum(pts.GetPoint(k)[a.axis] for k in range(pts.GetNumberOfPoints())) / pts.GetNumberOfPoints()
         if centre <= limit:
@@ -54,7 +59,7 @@ def main():
     surface.Update()
 
     lut = vtk.vtkLookupTable()
-    lut.SetRange(0.5, 1.0)
+    lut.SetRange(a.sj_min, 1.0)
     lut.SetHueRange(0.0, 0.35)  # red (poor) to green (perfect)
     lut.Build()
     mapper = vtk.vtkPolyDataMapper()
@@ -62,7 +67,7 @@ def main():
     mapper.SetScalarModeToUseCellFieldData()
     mapper.SelectColorArray("Quality")
     mapper.SetLookupTable(lut)
-    mapper.SetScalarRange(0.5, 1.0)
+    mapper.SetScalarRange(a.sj_min, 1.0)
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
     actor.GetProperty().EdgeVisibilityOn()

@@ -47,8 +47,12 @@ const char* usage =
   "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
   "  --frames FILE    use this frame field (one line per cell: 3x3 matrix row by row,\n"
   "                   columns U V W) instead of computing one; needs a tet-mesh INPUT\n"
+  "  --diffusion-steps N  diffusion-and-projection steps of the frame field (default 16;\n"
+  "                   0 = linear solve and smoothing only)\n"
   "  --stop-after S   stop after stage S: tets, field, singularities, correction, map, hexes\n"
   "  --threads N      worker threads (default 1; results do not depend on N)\n"
+  "  --max-memory M   memory the run may use, in MiB (default: what the machine has\n"
+  "                   available); an input estimated to need more is refused up front\n"
   "  --quiet          no progress lines\n"
   "  -h, --help       this help\n"
   "\n"
@@ -137,6 +141,12 @@ int main(int argc, char** argv)
         long n = parse_integer(a, next); ++i;
         if(n < 1 || n > 1024) throw Bad_argument{"--threads must be between 1 and 1024"};
         options.threads = int(n);
+      }
+      else if(a == "--diffusion-steps")
+      {
+        long n = parse_integer(a, next); ++i;
+        if(n < 0 || n > 1000) throw Bad_argument{"--diffusion-steps must be between 0 and 1000"};
+        options.frame_field.diffusion_steps = int(n);
       }
       else if(a == "--max-memory")
       {

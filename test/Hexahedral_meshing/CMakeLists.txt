@@ -48,4 +48,5 @@ add_test(NAME map COMMAND test_map WORKING_DIRECTORY ${HM_TEST_DIR})
 
 add_executable(test_hexes test_hexes.cpp)
 target_link_libraries(test_hexes PRIVATE CGAL_Hexahedral_meshing)
+target_compile_definitions(test_hexes PRIVATE HM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_test(NAME hexes COMMAND test_hexes WORKING_DIRECTORY ${HM_TEST_DIR})

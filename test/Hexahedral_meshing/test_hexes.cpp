@@ -1,6 +1,7 @@
-// Tests of hex extraction and post-processing (issue 6, first part): the cube gives exactly
-// n^3 perfect hexes with its boundary on the box, the box with a hole a valid mesh, the hex
-// count matches the parameter volume, and extraction does not depend on the cell order.
+// Tests of hex extraction and post-processing (issue 6): the cube gives exactly n^3 perfect
+// hexes with its boundary on the box, the box with a hole, the cylinder, the torus and the
+// sphere valid meshes, the hex count matches the parameter volume, and extraction does not
+// depend on the cell order.
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/hex_extraction.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
@@ -137,8 +138,33 @@ static void test_cylinder()
             << r.report.quality->sj_mean << ", Hausdorff " << r.report.quality->hausdorff_rel << std::endl;
 }
 
+// curved models whose singularity graphs are not a product of lines: the torus (genus 1,
+// a valence-3 loop in its field without diffusion) and the sphere.  Both gave thousands of
+// flipped map cells before the field's diffusion steps; now a valid mesh whose hex count
+// is the parameter volume
+static void check_curved(const std::string& input, double tet_size, long euler)
+{
+  HM::Pipeline_options o;
+  o.tetrahedralization.tet_size = tet_size;
+  const HM::Pipeline_result r = HM::run_pipeline(input, o);
+  hm_test::report(r.code == HM::SUCCESS, "valid hex mesh", __FILE__, __LINE__,
+                  input + ": " + (r.report.errors.empty() ? std::string() : r.report.errors.front()));
+  if(r.code != HM::SUCCESS) return;
+  HM_CHECK(r.report.valid);
+  const HM::Hex_mesh_check chk = HM::check_hex_mesh(r.hexes);
+  hm_test::report(chk.valid, "valid hex mesh", __FILE__, __LINE__, input + ": " + chk.summary());
+  HM_CHECK_EQ(chk.euler_characteristic, euler);
+  HM_CHECK(r.report.quality && r.report.quality->sj_min > 0);
+  HM_CHECK(std::abs(double(r.hexes.hexes.size()) - r.map_info.parameter_volume) <= 0.1 * r.map_info.parameter_volume);
+  std::cout << input << ": " << r.tets.number_of_cells() << " tets, " << r.hexes.hexes.size() << " hexes, SJ min "
+            << r.report.quality->sj_min << " mean " << r.report.quality->sj_mean << ", Hausdorff "
+            << r.report.quality->hausdorff_rel << std::endl;
+}
+
 int main()
 {
+  check_curved("shape:torus", 0.03, 0);
+  check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();

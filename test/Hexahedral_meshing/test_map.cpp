@@ -187,8 +187,8 @@ static void test_models()
     {"cube", HM::make_analytic_shape("cube"), 0.08, true},
     {"box-with-hole", HM::make_analytic_shape("box-with-hole"), 0.05, true},
     {"cylinder", HM::make_analytic_shape("cylinder"), 0.03, true},
-    {"torus", HM::make_analytic_shape("torus"), 0.03, false},
-    {"sphere", HM::IO::read_surface(data_dir + "/sphere.off"), 0.03, false},
+    {"torus", HM::make_analytic_shape("torus"), 0.03, false}, // h = 0.1 is coarse for its tube: test_hexes maps it at 0.05
+    {"sphere", HM::IO::read_surface(data_dir + "/sphere.off"), 0.04, true},
     {"fandisk", HM::IO::read_surface(data_dir + "/fandisk.off"), 0.03, false}};
   for(const Model& md : models)
   {

@@ -23,6 +23,12 @@ namespace Hexahedral_meshing {
 /// Options of `compute_frame_field()`.
 struct Frame_field_options
 {
+  /// diffusion-and-projection steps after the linear solve (0: none).  Each step diffuses
+  /// the projected field (an implicit heat step, its length shrinking from 1/10 of the
+  /// diagonal to two cells) and projects it back to frames.  They move the singular lines
+  /// to where the integer-grid map can follow them (torus, sphere: thousands of flipped
+  /// cells without them, none with 16).
+  int diffusion_steps = 16;
   /// sweeps of the nonlinear refinement (smoothness over rotations, constraints exact)
   int smoothing_iterations = 8;
   /// weight of the boundary and feature alignment in the linear initialisation
@@ -44,6 +50,8 @@ struct Frame_field_info
   /// smoothness energy sum_f w_f |q_s - q_t|^2 / sum_f w_f (spherical-harmonic distance
   /// between neighbours, weights area/distance), after the linear solve and at the end
   double energy_linear = 0, energy = 0;
+  /// the energy after the diffusion steps (equal to `energy_linear` without them)
+  double energy_diffusion = 0;
   /// angle between each boundary facet normal and the closest axis of its cell (degrees)
   double misalignment_mean_deg = 0, misalignment_max_deg = 0;
   double seconds = 0, seconds_linear = 0, seconds_smoothing = 0;
@@ -57,8 +65,10 @@ struct Frame_field_info
 /// boundary facet keep an axis along its normal, cells that contain a sharp feature edge
 /// take the frame of the edge's tangent and its two normals) is solved by conjugate
 /// gradients; each solution is projected to the nearest frame that satisfies its cell's
-/// constraint exactly; then `smoothing_iterations` Gauss-Seidel sweeps minimise the
-/// smoothness over rotations with the constraints kept exact.  Deterministic.
+/// constraint exactly; `diffusion_steps` steps of diffusion and projection (Merriman,
+/// Bence and Osher's scheme, as used for frame fields by Palmer et al. 2020) refine it;
+/// then `smoothing_iterations` Gauss-Seidel sweeps minimise the smoothness over rotations
+/// with the constraints kept exact.  Deterministic.
 /// The adjacency must be built and the features known (as `tetrahedralize()` and
 /// `IO::read_tetrahedral_mesh()` leave them).
 CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& mesh,
@@ -78,7 +88,7 @@ CGAL_HM_INLINE void evaluate_frame_field(const Tetrahedral_mesh& mesh, Frame_fie
 
 /// \ingroup PkgHexahedralMeshingRef
 /// the same as `compute_frame_field()`, with named parameters: `number_of_iterations`
-/// (CGAL's; the nonlinear sweeps), `boundary_weight`, `align_to_features`, and
+/// (CGAL's; the nonlinear sweeps), `diffusion_steps`, `boundary_weight`, `align_to_features`, and
 /// `cell_frames` (a `std::vector<Eigen::Matrix3d>`, one frame per cell: installed with
 /// `set_frame_field()` instead of computing a field).
 template <typename NamedParameters>
@@ -90,6 +100,7 @@ void compute_frame_field(Tetrahedral_mesh& mesh, const NamedParameters& np)
   Frame_field_options o;
   o.smoothing_iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                             o.smoothing_iterations);
+  o.diffusion_steps = choose_parameter(get_parameter(np, internal_np::diffusion_steps), o.diffusion_steps);
   o.boundary_weight = choose_parameter(get_parameter(np, internal_np::boundary_weight), o.boundary_weight);
   o.align_to_features = choose_parameter(get_parameter(np, internal_np::align_to_features), o.align_to_features);
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::cell_frames_t>::value)

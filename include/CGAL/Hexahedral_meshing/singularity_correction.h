@@ -52,6 +52,8 @@ struct Correction_info
   long zigzag_removals = 0, compound_splits = 0, cells_added = 0;
   /// boundary facets given a new ghost transition to make their surface edges admissible
   long surface_relabels = 0;
+  /// extra fix-and-re-smooth passes run because re-smoothing changed a surface edge's type
+  int passes = 0;
   /// largest angle (degrees) between matched frames of neighbours: before the correction,
   /// after it (frames unchanged, matchings changed), after the re-smoothing
   double matched_angle_before = 0, matched_angle_after_correction = 0, matched_angle_after_resmoothing = 0;

@@ -166,6 +166,7 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   if(m.neighbors.size() != n) throw Error(INVALID_ARGUMENT, "compute_frame_field: the adjacency is not built");
   if(!(o.boundary_weight > 0)) throw Error(INVALID_ARGUMENT, "compute_frame_field: boundary weight must be positive");
   if(o.smoothing_iterations < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of iterations");
+  if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
   const Frame_geometry g(m);
 
   // --- constraints per cell
@@ -281,9 +282,15 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   for(std::size_t c = 0; c < n; ++c)
     if(parent[c] == -2) throw Error(INVALID_ARGUMENT, "compute_frame_field: the mesh is not connected");
 
-  // --- linear least squares in spherical-harmonic space: (L (x) I_9 + B) q = b, by PCG
-  std::vector<double> diag(n);
-  for(std::size_t c = 0; c < n; ++c) diag[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
+  // --- linear least squares in spherical-harmonic space: (L (x) I_9 + B) q = b, by PCG.
+  // The same solver runs the diffusion steps below, (mass M + tau (L + B)) q = M q0 + tau b.
+  std::vector<double> diag(n), vol(n);
+  for(std::size_t c = 0; c < n; ++c)
+  {
+    diag[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
+    vol[c] = std::pow(g.scale[c] / 2.16, 3);
+  }
+  double mass = 0, tau = 1;
   auto apply_B = [&](std::size_t c, const SH9& x) -> SH9 {
     if(kind[c] == FEATURE) return lambda[c] * x;
     if(kind[c] == NORMAL)
@@ -296,39 +303,70 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   };
   auto apply_A = [&](const std::vector<SH9>& x, std::vector<SH9>& y) {
     parallel_for_each_index(n, [&](std::size_t c) {
-      SH9 r = diag[c] * x[c] + apply_B(c, x[c]);
+      SH9 r = (mass * vol[c] + tau * diag[c]) * x[c] + tau * apply_B(c, x[c]);
       for(int i = 0; i < 4; ++i)
       {
         const int nb = m.neighbors[c][i];
-        if(nb >= 0) r -= g.weight[c][i] * x[nb];
+        if(nb >= 0) r -= tau * g.weight[c][i] * x[nb];
       }
       y[c] = r;
     });
   };
   auto precondition = [&](const std::vector<SH9>& r, std::vector<SH9>& z) {
     parallel_for_each_index(n, [&](std::size_t c) {
-      const double d = (std::max)(diag[c], 1e-300);
+      const double d = (std::max)(mass * vol[c] + tau * diag[c], 1e-300);
       if(kind[c] == FREE) z[c] = r[c] / d;
-      else if(kind[c] == FEATURE) z[c] = r[c] / (d + lambda[c]);
+      else if(kind[c] == FEATURE) z[c] = r[c] / (d + tau * lambda[c]);
       else
       {
         const SH_normal_circle& k = circles[slot[c]];
         const double s = 1. / k.v1.squaredNorm();
         const SH9 perp = s * (k.v1 * k.v1.dot(r[c]) + k.v2 * k.v2.dot(r[c])); // (I - P) r
-        z[c] = (r[c] - perp) / (d + lambda[c]) + perp / d;
+        z[c] = (r[c] - perp) / (d + tau * lambda[c]) + perp / d;
       }
     });
   };
   auto dot = [&](const std::vector<SH9>& a, const std::vector<SH9>& b) {
     return deterministic_sum(n, [&](std::size_t c) { return a[c].dot(b[c]); });
   };
-  std::vector<SH9> b(n), x(n), r(n), z(n), p(n), Ap(n);
+  std::vector<SH9> b_constraints(n), b(n), x(n), r(n), z(n), p(n), Ap(n);
   for(std::size_t c = 0; c < n; ++c)
   {
-    if(kind[c] == FEATURE) b[c] = lambda[c] * hard_q[slot[c]];
-    else if(kind[c] == NORMAL) b[c] = apply_B(c, circles[slot[c]].u);
-    else b[c] = SH9::Zero();
+    if(kind[c] == FEATURE) b_constraints[c] = lambda[c] * hard_q[slot[c]];
+    else if(kind[c] == NORMAL) b_constraints[c] = apply_B(c, circles[slot[c]].u);
+    else b_constraints[c] = SH9::Zero();
   }
+  // preconditioned CG from the current x; returns the iterations
+  double tolerance = o.cg_tolerance;
+  auto solve = [&](double& rel) {
+    apply_A(x, Ap);
+    parallel_for_each_index(n, [&](std::size_t c) { r[c] = b[c] - Ap[c]; });
+    precondition(r, z);
+    p = z;
+    double rz = dot(r, z);
+    const double bnorm = std::sqrt(dot(b, b));
+    int it = 0;
+    rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
+    for(; it < o.cg_max_iterations && rel > tolerance; ++it)
+    {
+      apply_A(p, Ap);
+      const double pAp = dot(p, Ap);
+      if(!(pAp > 0)) break;
+      const double alpha = rz / pAp;
+      parallel_for_each_index(n, [&](std::size_t c) {
+        x[c] += alpha * p[c];
+        r[c] -= alpha * Ap[c];
+      });
+      rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
+      precondition(r, z);
+      const double rz_new = dot(r, z);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      parallel_for_each_index(n, [&](std::size_t c) { p[c] = z[c] + beta * p[c]; });
+    }
+    return it;
+  };
+  b = b_constraints;
   // warm start: every cell takes the target of the constrained cell it was reached from
   for(int c : order)
   {
@@ -336,33 +374,7 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
     else if(kind[c] == NORMAL) x[c] = sh_of_frame(circles[slot[c]].frame(0.));
     else x[c] = x[parent[c]];
   }
-  apply_A(x, Ap);
-  parallel_for_each_index(n, [&](std::size_t c) { r[c] = b[c] - Ap[c]; });
-  precondition(r, z);
-  p = z;
-  double rz = dot(r, z);
-  const double bnorm = std::sqrt(dot(b, b));
-  int it = 0;
-  double rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
-  for(; it < o.cg_max_iterations && rel > o.cg_tolerance; ++it)
-  {
-    apply_A(p, Ap);
-    const double pAp = dot(p, Ap);
-    if(!(pAp > 0)) break;
-    const double alpha = rz / pAp;
-    parallel_for_each_index(n, [&](std::size_t c) {
-      x[c] += alpha * p[c];
-      r[c] -= alpha * Ap[c];
-    });
-    rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
-    precondition(r, z);
-    const double rz_new = dot(r, z);
-    const double beta = rz_new / rz;
-    rz = rz_new;
-    parallel_for_each_index(n, [&](std::size_t c) { p[c] = z[c] + beta * p[c]; });
-  }
-  info.cg_iterations = it;
-  info.cg_relative_residual = rel;
+  info.cg_iterations = solve(info.cg_relative_residual);
   info.seconds_linear = timer.time();
 
   // --- projection to frames that satisfy their constraint exactly
@@ -377,9 +389,47 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   }
   double wsum = 0;
   info.energy_linear = frame_energy(m, g, q, &wsum) / (wsum > 0 ? wsum : 1);
+  info.energy_diffusion = info.energy_linear;
+
+  // --- diffusion and projection (MBO): the linear solution shrinks toward 0 where the
+  // boundary frames disagree, and projecting it puts singularities where it is small.
+  // Diffusing the projected frames for a time tau and projecting again, tau shrinking
+  // from a tenth of the diagonal squared to a few cells, lets the frames' own structure
+  // (unit-norm frames) rather than the linear solution's decay decide.
+  if(o.diffusion_steps > 0)
+  {
+    double mean_scale = 0;
+    for(std::size_t c = 0; c < n; ++c) mean_scale += g.scale[c];
+    mean_scale /= double(n);
+    const double diagonal = m.bbox_diagonal();
+    const double l0 = 0.1 * diagonal, l1 = 2 * mean_scale;
+    mass = 1;
+    // each step is followed by a projection: a loose solve is enough
+    tolerance = (std::max)(o.cg_tolerance, 1e-3);
+    for(int k = 0; k < o.diffusion_steps; ++k)
+    {
+      const double t = o.diffusion_steps > 1 ? double(k) / (o.diffusion_steps - 1) : 1.;
+      const double l = l0 * std::pow(l1 / l0, t);
+      tau = l * l;
+      parallel_for_each_index(n, [&](std::size_t c) {
+        b[c] = vol[c] * q[c] + tau * b_constraints[c];
+        x[c] = q[c];
+      });
+      double rel;
+      info.cg_iterations += solve(rel);
+      for(int c : order)
+      {
+        if(kind[c] == FEATURE) continue;
+        if(kind[c] == NORMAL) m.frames[c] = circles[slot[c]].closest(x[c]);
+        else m.frames[c] = sh_project(x[c], m.frames[c], 8); // warm: the current frame is close
+        q[c] = sh_of_frame(m.frames[c]);
+      }
+    }
+    info.energy_diffusion = frame_energy(m, g, q) / (wsum > 0 ? wsum : 1);
+  }
 
   // --- nonlinear refinement: Gauss-Seidel sweeps, constraints exact
-  double energy = info.energy_linear;
+  double energy = info.energy_diffusion;
   for(int sweep = 0; sweep < o.smoothing_iterations; ++sweep)
   {
     for(int c : order)

@@ -150,6 +150,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     const double t_field = timer.time();
     rep.details.emplace_back("field_energy_linear", field.energy_linear);
     rep.details.emplace_back("field_energy", field.energy);
+    rep.details.emplace_back("field_energy_diffusion", field.energy_diffusion);
     rep.details.emplace_back("field_misalignment_mean_deg", field.misalignment_mean_deg);
     rep.details.emplace_back("field_misalignment_max_deg", field.misalignment_max_deg);
     rep.details.emplace_back("field_cg_iterations", double(field.cg_iterations));

@@ -539,45 +539,62 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   timer.start();
   info.before = compute_singularity_graph(m).counts();
   info.matched_angle_before = max_matched_angle(m);
-  // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
-  // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
-  // boundary facet may fix: alternate until nothing changes
-  for(int round = 0; round < 50; ++round)
+  // Re-smoothing keeps the interior matchings, but a cell with several boundary facets may
+  // turn a different axis toward its normal, which changes a surface edge's type: fix
+  // and re-smooth again, a few passes at most.
+  const int passes = o.resmooth ? 3 : 1;
+  double seconds_fix = 0, seconds_resmoothing = 0;
+  for(int pass = 0; pass < passes; ++pass)
   {
-    std::size_t changed = 0;
-    if(o.remove_zigzags)
+    // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
+    // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
+    // boundary facet may fix: alternate until nothing changes
+    timer.reset();
+    for(int round = 0; round < 50; ++round)
     {
-      const std::size_t z = remove_zigzags(m);
-      info.zigzag_removals += long(z);
-      changed += z;
+      std::size_t changed = 0;
+      if(o.remove_zigzags)
+      {
+        const std::size_t z = remove_zigzags(m);
+        info.zigzag_removals += long(z);
+        changed += z;
+      }
+      if(o.split_compounds)
+      {
+        long added = 0;
+        const std::size_t k = split_compound_edges(m, &added);
+        info.compound_splits += long(k);
+        info.cells_added += added;
+        const std::size_t l = relabel_boundary_facets(m);
+        info.surface_relabels += long(l);
+        changed += k + l;
+      }
+      if(changed == 0) break;
     }
-    if(o.split_compounds)
     {
-      long added = 0;
-      const std::size_t k = split_compound_edges(m, &added);
-      info.compound_splits += long(k);
-      info.cells_added += added;
-      const std::size_t l = relabel_boundary_facets(m);
-      info.surface_relabels += long(l);
-      changed += k + l;
+      const Singularity_graph g = compute_singularity_graph(m);
+      const Singularity_counts c = g.counts();
+      if(o.split_compounds && c.compound > 0)
+        throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
+                    " are left (compound loops, or nodes where no split applies)");
     }
-    if(changed == 0) break;
+    if(pass == 0) info.matched_angle_after_correction = max_matched_angle(m);
+    seconds_fix += timer.time();
+    timer.reset();
+    if(o.resmooth) resmooth_frames(m, o);
+    seconds_resmoothing += timer.time();
+    const Singularity_counts c = compute_singularity_graph(m).counts();
+    if(!(o.split_compounds && c.compound > 0) && !(o.remove_zigzags && c.zigzag_inner + c.zigzag_surface > 0)) break;
+    ++info.passes;
   }
-  {
-    const Singularity_graph g = compute_singularity_graph(m);
-    const Singularity_counts c = g.counts();
-    if(o.split_compounds && c.compound > 0)
-      throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
-                  " are left (compound loops, or nodes where no split applies)");
-  }
-  info.matched_angle_after_correction = max_matched_angle(m);
-  info.seconds_fix = timer.time();
-  timer.reset();
-  if(o.resmooth) resmooth_frames(m, o);
   info.matched_angle_after_resmoothing = max_matched_angle(m);
-  info.seconds_resmoothing = timer.time();
+  info.seconds_fix = seconds_fix;
+  info.seconds_resmoothing = seconds_resmoothing;
   Singularity_graph g = compute_singularity_graph(m);
   info.after = g.counts();
+  if(o.split_compounds && info.after.compound > 0)
+    throw Error(CORRECTION_FAILED, "correction failed: after re-smoothing " + internal::compound_edge_list(g) +
+                " are left (the surface edges' types changed with the frames)");
   return g;
 }
 
