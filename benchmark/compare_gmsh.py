@@ -237,11 +237,13 @@ def main():
             code, secs, mib, _ = run_timed([hexmesh, MODELS[5][1], "-o", pre, "--tet-size", str(s), "--quiet"], work)
             rep = load(pre + ".report.json")
             d = rep["details"]
-            mem, prev = {}, 0.0
+            mem = {}
             for st in STAGES:
                 key = "peak_memory_mb_after_" + st
                 if key in d:
                     mem[st] = d[key]
+                elif st in stage_seconds(rep) and "peak_memory_mb" in d:
+                    mem[st] = d["peak_memory_mb"]  # the stage that failed: the run's peak
             scaling.append(dict(size=s, tets=rep["tets"], stages=stage_seconds(rep), mem=mem, total=secs, mib=mib,
                                 note=failure(rep), details=d))
             print("fandisk scaling %g: %d tets, %.1f s, %.0f MiB" % (s, rep["tets"], secs, mib), flush=True)

@@ -25,6 +25,11 @@ render "$TMP/torus" "$FIG/torus_singularities.png" --stage 1 --azimuth 20 --elev
 render "$TMP/elk" "$FIG/elk_singularities.png" --azimuth 30 --elevation 20
 "$BIN/hexmesh" shape:box-with-hole -o "$TMP/box" --stop-after correction --quiet
 render "$TMP/box" "$FIG/box_with_hole_singularities.png" --stage 1 --azimuth 30 --elevation 35
+"$BIN/hexmesh" shape:torus -o "$TMP/torushex" --quiet
+hexes "$TMP/torushex.hex.vtk" "$FIG/torus_hexes.png" --cut 0.6 --axis 1 --azimuth 20 --elevation 45
+"$BIN/hexmesh" "$ROOT/data/sphere.off" -o "$TMP/spherehex" --tet-size 0.04 --quiet
+hexes "$TMP/spherehex.hex.vtk" "$FIG/sphere_hexes.png" --cut 0.55 --azimuth 30 --elevation 25
+render "$TMP/spherehex" "$FIG/sphere_singularities_corrected.png" --stage 1 --azimuth 30 --elevation 20
 "$BIN/hexmesh" shape:cube -o "$TMP/cubehex" --quiet
 hexes "$TMP/cubehex.hex.vtk" "$FIG/cube_hexes.png" --cut 0.6 --azimuth 30 --elevation 30
 # the same tet mesh split into hexes by gmsh (as benchmark/compare_gmsh.py does), for comparison

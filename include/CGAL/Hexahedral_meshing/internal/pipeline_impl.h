@@ -319,6 +319,8 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     r.code = MESHING_FAILED;
     rep.errors.push_back(std::string("internal error: ") + e.what());
   }
+  // the peak of the whole run, also when a stage failed (then no stage recorded it)
+  rep.details.emplace_back("peak_memory_mb", peak_resident_memory_bytes() / (1 << 20));
   return r;
 }
 
