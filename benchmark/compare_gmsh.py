@@ -322,26 +322,33 @@ def main():
     ours_fail = [r for r in rows if r["tool"] == "Hexahedral_meshing" and not r.get("q")]
     inverted = [r for r in rows if r["tool"] == "gmsh (default)" and r.get("q") and not r["q"]["valid"]]
     L.append("Reading the table:")
+    ok_names = [o["model"] for o in ours_ok]
+    gmsh_ok = {x["model"]: x for x in rows if x["tool"] == "gmsh (straight)" and x.get("q")}
     L.append("- Where Hexahedral_meshing produces a mesh (%s) it has about 1/%d as many hexes as gmsh's "
-             "subdivision, a minimum scaled Jacobian of %s against gmsh's %s, and almost every interior vertex "
-             "regular; gmsh's subdivision makes every tet's centre and face centres irregular." % (
-                 ", ".join(r["model"] for r in ours_ok) or "none",
-                 round(sum(x["hexes"] for x in rows if x["tool"] == "gmsh (straight)" and x["model"] in
-                           [o["model"] for o in ours_ok] and x.get("hexes")) /
+             "subdivision (the hex size is 0.05 of the diagonal, gmsh's hexes are a quarter of a tet), a minimum "
+             "scaled Jacobian of %s against gmsh's %s, and %s of its interior vertices regular (6 edges) "
+             "against gmsh's %s." % (
+                 ", ".join(ok_names) or "none",
+                 round(sum(gmsh_ok[m]["hexes"] for m in ok_names if m in gmsh_ok) /
                        max(1, sum(o["hexes"] for o in ours_ok))),
-                 "/".join(fmt(o["q"]["sj_min"], 2) for o in ours_ok),
-                 "/".join(fmt(x["q"]["sj_min"], 2) for x in rows if x["tool"] == "gmsh (straight)" and
-                          x["model"] in [o["model"] for o in ours_ok] and x.get("q"))))
+                 " / ".join(fmt(o["q"]["sj_min"], 2) for o in ours_ok),
+                 " / ".join(fmt(gmsh_ok[m]["q"]["sj_min"], 2) for m in ok_names if m in gmsh_ok),
+                 " / ".join("%.0f%%" % (100 * o["q"]["regular_vertex_fraction"]) for o in ours_ok),
+                 " / ".join("%.0f%%" % (100 * gmsh_ok[m]["q"]["regular_vertex_fraction"]) for m in ok_names
+                            if m in gmsh_ok)))
     if inverted:
         L.append("- Gmsh's default (curved boundary midpoints) inverts hexes on %s." % ", ".join(
             "%s (%d)" % (r["model"], r["q"]["inverted_hexes"]) for r in inverted))
     if ours_fail:
-        L.append("- Hexahedral_meshing gives no mesh on %s: the reason is in the last column (the frame fields "
-                 "of these models have singularity graphs whose integer-grid maps flip cells; see the user "
-                 "manual, Integer-Grid Map, known limit).  Gmsh's subdivision always succeeds, at the quality "
-                 "shown." % ", ".join(r["model"] for r in ours_fail))
-    L.append("- The package's scaled Jacobian and Verdict's agree in every row (the test suite checks them hex by "
-             "hex).\n")
+        L.append("- Hexahedral_meshing gives no mesh on %s (exit code 3, nothing written but the report): the "
+                 "reason is in the last column, an integer-grid map with flipped cells or compound edges the "
+                 "correction could not split (user manual, known limits).  Gmsh's subdivision always succeeds, "
+                 "at the quality shown." % ", ".join(r["model"] for r in ours_fail))
+    measured = [r for r in rows if r.get("q")]
+    gap = max([abs(r["q"]["sj_min"] - r["vmin"]) for r in measured] +
+              [abs(r["q"]["sj_mean"] - r["vmean"]) for r in measured] + [0.0])
+    L.append("- The package's scaled Jacobian (min and mean) and Verdict's differ by at most %.1e over the %d "
+             "meshes measured (the test suite compares them hex by hex).\n" % (gap, len(measured)))
     if both:
         L.append("![scaled Jacobian histograms](../doc/Hexahedral_meshing/fig/sj_histograms.png)\n")
     L.append("## 2. Time per stage against the number of tets\n")
@@ -377,7 +384,7 @@ def main():
             if len(xs) >= 2:
                 L.append("| %s | %.2f | %.0f%% |" % (st, fit_exponent(xs, ys), 100 * big["stages"].get(st, 0) / tot))
         d = big["details"]
-        L.append("\nAt %d tets the field's time splits into %.1f s linear solve and %.1f s smoothing; the correction "
+        L.append("\nAt %d tets the field's time splits into %.1f s linear solve and %.1f s diffusion and smoothing; the correction "
                  "into %.1f s fixing and %.1f s re-smoothing; the map into %.1f s factorisation and %.1f s rounding, "
                  "the rest assembly, elimination and stiffening.\n" % (
                      big["tets"], d.get("field_linear_seconds", 0), d.get("field_smoothing_seconds", 0),
