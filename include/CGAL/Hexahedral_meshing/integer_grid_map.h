@@ -38,6 +38,10 @@ struct Map_options
   bool boundary_constraints = true;
   /// rounds of local stiffening against flipped cells after the rounding
   int stiffening_rounds = 5;
+  /// if cells are still flipped: try every integer variable one step up and down (the
+  /// continuous ones re-solved with the one factorisation) and keep a step that lowers the
+  /// number of flipped cells, for at most this many passes over the variables (0: none)
+  int integer_search_passes = 2;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
   int straighten_iterations = 20;
@@ -87,6 +91,8 @@ struct Map_info
   /// integer constraints that elimination could not keep integral (expected 0)
   long relaxed_integer_constraints = 0;
   long rounding_steps = 0, stiffening_rounds = 0;
+  /// integer steps kept by the search after stiffening (`Map_options::integer_search_passes`)
+  long integer_search_moves = 0;
   /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
   /// exact predicate on the final parameters
   long flipped_cells = 0, degenerate_cells = 0;

@@ -708,6 +708,21 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // the rank one S_.u S_u. / S_uu.  One factorisation, m solves (in blocks), no refactor.
   const int mi = int(int_free.size());
   std::vector<double> z(mi, 0);
+  Eigen::LDLT<Eigen::MatrixXd> S0_ldlt;
+  Eigen::VectorXd yI0(mi);
+  // the minimiser with the integers set to zi: y = y0 + K^-1 E lambda, S0 lambda = zi - y0_I
+  auto solution_for = [&](const std::vector<double>& zi) {
+    Eigen::VectorXd zz(mi);
+    for(int i = 0; i < mi; ++i) zz[i] = zi[i] - yI0[i];
+    const Eigen::VectorXd lambda = S0_ldlt.solve(zz);
+    Eigen::VectorXd El = Eigen::VectorXd::Zero(nfree);
+    for(int i = 0; i < mi; ++i) El[int_free[i]] = lambda[i];
+    const Eigen::VectorXd dy = chol.solve(El);
+    std::vector<double> yy(nfree);
+    for(int k = 0; k < nfree; ++k) yy[k] = y0[k] + dy[k];
+    for(int i = 0; i < mi; ++i) yy[int_free[i]] = zi[i];
+    return yy;
+  };
   if(options.round && mi > 0)
   {
     Eigen::MatrixXd S(mi, mi);
@@ -722,7 +737,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         for(int k = 0; k < nb; ++k) S(i, b0 + k) = X(int_free[i], k);
     }
     const Eigen::MatrixXd S0 = S;
-    Eigen::VectorXd v(mi), yI0(mi);
+    S0_ldlt.compute(S0);
+    Eigen::VectorXd v(mi);
     for(int i = 0; i < mi; ++i) yI0[i] = v[i] = y0[int_free[i]];
     std::vector<int> remaining(mi);
     std::iota(remaining.begin(), remaining.end(), 0);
@@ -751,15 +767,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         for(int b : remaining) S(a, b) -= sa * S(u, b);
       }
     }
-    // the constrained minimiser: y = y0 + K^-1 E lambda with S0 lambda = z - y0_I
-    Eigen::VectorXd zz(mi);
-    for(int i = 0; i < mi; ++i) zz[i] = z[i] - yI0[i];
-    const Eigen::VectorXd lambda = S0.ldlt().solve(zz);
-    Eigen::VectorXd El = Eigen::VectorXd::Zero(nfree);
-    for(int i = 0; i < mi; ++i) El[int_free[i]] = lambda[i];
-    const Eigen::VectorXd dy = chol.solve(El);
-    for(int k = 0; k < nfree; ++k) y[k] = y0[k] + dy[k];
-    for(int i = 0; i < mi; ++i) y[int_free[i]] = z[i];
+    y = solution_for(z);
   }
   info.seconds_rounding = timer.time();
   timer.reset();
@@ -835,6 +843,46 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     y = best_y;
     info.energy = evaluate(y, par);
     count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
+  }
+  // ---- 8b. greedy rounding fixes each integer for good; where cells are still flipped,
+  // a neighbouring integer vector may not flip them: one step per variable, kept if it
+  // lowers the count (each try is two solves with the factorisation already made)
+  if(options.round && mi > 0 && info.flipped_cells > 0)
+  {
+    std::vector<double> best_y = y;
+    long best = info.flipped_cells;
+    for(int pass = 0; pass < options.integer_search_passes && best > 0; ++pass)
+    {
+      bool improved = false;
+      for(int u = 0; u < mi && best > 0; ++u)
+        for(const double d : {1., -1.})
+        {
+          std::vector<double> zt = z;
+          zt[u] += d;
+          std::vector<double> yy = solution_for(zt);
+          sanitize(yy);
+          std::vector<std::array<Eigen::Vector3d, 4> > p2;
+          evaluate(yy, p2);
+          long fl, dg;
+          count_orientation(p2, fl, dg, nullptr);
+          if(fl < best)
+          {
+            best = fl;
+            best_y = yy;
+            z = zt;
+            improved = true;
+            ++info.integer_search_moves;
+            break;
+          }
+        }
+      if(!improved) break;
+    }
+    if(best < info.flipped_cells)
+    {
+      y = best_y;
+      info.energy = evaluate(y, par);
+      count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
+    }
   }
   info.seconds_stiffening = timer.time();
 

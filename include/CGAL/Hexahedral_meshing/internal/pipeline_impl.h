@@ -236,6 +236,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
       rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
+      rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
       rep.details.emplace_back("map_energy_continuous", mi.energy_continuous);
       rep.details.emplace_back("map_energy", mi.energy);
       rep.details.emplace_back("map_parameter_volume", mi.parameter_volume);
