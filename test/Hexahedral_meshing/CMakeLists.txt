@@ -17,15 +17,19 @@ find_program(HM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT HM_DEBIAN_PYTHON)
   find_program(HM_DEBIAN_PYTHON python3)
 endif()
-# AddressSanitizer's shadow memory and quarantine multiply the resident memory (about 3x):
-# the test's memory bound scales by this factor in the sanitizer build (scripts/sanitize.sh)
+# AddressSanitizer's shadow memory multiplies the resident memory and its quarantine and
+# allocator caches add a fixed amount (measured: fandisk 825 MiB under ASan, 72 MiB without):
+# in the sanitizer build (scripts/sanitize.sh) the test's memory bound is 4 x the estimate
+# plus 1024 MiB
 set(HM_MEMORY_SCALE 1)
+set(HM_MEMORY_EXTRA 0)
 if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO}" MATCHES "sanitize=address")
   set(HM_MEMORY_SCALE 4)
+  set(HM_MEMORY_EXTRA 1024)
 endif()
 add_test(NAME command_line
          COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
-                 $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data ${HM_MEMORY_SCALE}
+                 $<TARGET_FILE:hexmesh> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${PROJECT_SOURCE_DIR}/data ${HM_MEMORY_SCALE} ${HM_MEMORY_EXTRA}
          WORKING_DIRECTORY ${HM_TEST_DIR})
 add_test(NAME verdict
          COMMAND ${HM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py $<TARGET_FILE:hexquality> $<TARGET_FILE:hexmesh>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Tests of the `hexmesh` command line.
 
-Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR [MEMORY_SCALE]
+Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR [MEMORY_SCALE [MEMORY_EXTRA_MIB]]
 
 - every file of BAD_INPUT_DIR (and a missing file) is refused with exit code 2, a one-line
   message on stderr, and no output file;
@@ -10,7 +10,8 @@ Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR [MEMORY_SCALE]
   documented field; a run asking for a stage that does not exist yet exits 3 and says so
   in the report; a tet mesh written by hexmesh is accepted as input;
 - inputs estimated to need more memory than the limit are refused up front (exit 2), and
-  the estimate bounds the peak memory of real runs (times MEMORY_SCALE, 4 under ASan);
+  the estimate bounds the peak memory of real runs (times MEMORY_SCALE plus MEMORY_EXTRA_MIB:
+  4 and 1024 under ASan, 1 and 0 otherwise);
 - the self-intersecting elk is refused without --repair (the message names --repair) and
   meshed with it.
 """
@@ -49,6 +50,7 @@ def peak_memory_mib(hexmesh, args, cwd):
 def main():
     hexmesh, bad_dir, data_dir = (os.path.abspath(a) for a in sys.argv[1:4])
     memory_scale = float(sys.argv[4]) if len(sys.argv) > 4 else 1.0
+    memory_extra = float(sys.argv[5]) if len(sys.argv) > 5 else 0.0
     work = tempfile.mkdtemp(prefix="hexmesh_cli_")
     try:
         # --- bad input: exit 2, one line naming the problem, nothing written
@@ -181,7 +183,7 @@ def main():
                 rep = json.load(f)
             est = rep["details"]["estimated_memory_mb"]
             print("%s: peak %.0f MiB, estimated %.0f MiB" % (model, peak, est))
-            check(rep["map"] is not None and peak <= memory_scale * est, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
+            check(rep["map"] is not None and peak <= memory_scale * est + memory_extra, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")
