@@ -152,12 +152,17 @@ def main():
     cam.OrthogonalizeViewUp()
     ren.ResetCamera()
     cam.Zoom(a.zoom)
+    save_png(win, a.out)
+
+
+def save_png(win, path):
+    """renders `win` and writes it to `path` (also used by render_hexes.py)"""
     win.Render()
     shot = vtk.vtkWindowToImageFilter()
     shot.SetInput(win)
     shot.Update()
     png = vtk.vtkPNGWriter()
-    png.SetFileName(a.out)
+    png.SetFileName(path)
     png.SetInputConnection(shot.GetOutputPort())
     png.Write()
 

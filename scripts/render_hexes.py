@@ -13,6 +13,8 @@ import argparse
 
 import vtk
 
+from render_graph import save_png  # the same directory
+
 
 def main():
     ap = argparse.ArgumentParser()
@@ -97,14 +99,7 @@ def main():
     cam.Elevation(a.elevation)
     ren.ResetCameraClippingRange()
     cam.Zoom(1.0)
-    win.Render()
-    shot = vtk.vtkWindowToImageFilter()
-    shot.SetInput(win)
-    shot.Update()
-    writer = vtk.vtkPNGWriter()
-    writer.SetFileName(a.out)
-    writer.SetInputConnection(shot.GetOutputPort())
-    writer.Write()
+    save_png(win, a.out)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,8 @@
 
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
 
+#include <CGAL/Bbox_3.h>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -29,6 +31,13 @@ struct Triangle_soup
   std::vector<std::string> warnings;
 
   std::size_t number_of_vertices() const { return points.size(); }
+  /// the bounding box of the points (an empty box without points)
+  CGAL::Bbox_3 bbox() const
+  {
+    CGAL::Bbox_3 b;
+    for(const Point_3& p : points) b += p.bbox();
+    return b;
+  }
   std::size_t number_of_triangles() const { return triangles.size(); }
 };
 

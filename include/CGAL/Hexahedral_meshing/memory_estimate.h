@@ -42,14 +42,8 @@ constexpr double pipeline_base_bytes = 64. * (1 << 20);
 inline double estimate_number_of_tets(const Triangle_soup& soup, double tet_size)
 {
   if(soup.points.empty() || !(tet_size > 0)) return 0;
-  double lo[3], hi[3];
-  for(int k = 0; k < 3; ++k) lo[k] = hi[k] = soup.points.front()[k];
-  for(const auto& p : soup.points)
-    for(int k = 0; k < 3; ++k)
-    {
-      lo[k] = (std::min)(lo[k], p[k]);
-      hi[k] = (std::max)(hi[k], p[k]);
-    }
+  const CGAL::Bbox_3 b = soup.bbox();
+  const double lo[3] = {b.xmin(), b.ymin(), b.zmin()}, hi[3] = {b.xmax(), b.ymax(), b.zmax()};
   const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
   // enclosed volume by the divergence theorem, about the box's corner to keep it accurate

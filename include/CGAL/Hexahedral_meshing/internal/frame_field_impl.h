@@ -35,6 +35,7 @@ struct Frame_geometry
   std::vector<std::array<Eigen::Vector3d, 4> > normal;
   std::vector<std::array<double, 4> > area;
   std::vector<double> scale; // a length per cell, ~ the weights of a regular tet
+  std::vector<double> volume;
 
   explicit Frame_geometry(const Tetrahedral_mesh& m)
   {
@@ -43,6 +44,7 @@ struct Frame_geometry
     normal.resize(n);
     area.resize(n);
     scale.resize(n);
+    volume.resize(n);
     std::vector<Eigen::Vector3d> centroid(n);
     for(std::size_t c = 0; c < n; ++c)
     {
@@ -71,6 +73,7 @@ struct Frame_geometry
       const double vol = std::abs((to_eigen(m.points[t[1]]) - to_eigen(m.points[t[0]]))
                                     .dot((to_eigen(m.points[t[2]]) - to_eigen(m.points[t[0]]))
                                            .cross(to_eigen(m.points[t[3]]) - to_eigen(m.points[t[0]])))) / 6.;
+      volume[c] = vol;
       scale[c] = 2.16 * std::cbrt(vol);
     });
   }
@@ -284,12 +287,9 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
 
   // --- linear least squares in spherical-harmonic space: (L (x) I_9 + B) q = b, by PCG.
   // The same solver runs the diffusion steps below, (mass M + tau (L + B)) q = M q0 + tau b.
-  std::vector<double> diag(n), vol(n);
-  for(std::size_t c = 0; c < n; ++c)
-  {
-    diag[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
-    vol[c] = std::pow(g.scale[c] / 2.16, 3);
-  }
+  std::vector<double> diag(n);
+  const std::vector<double>& vol = g.volume;
+  for(std::size_t c = 0; c < n; ++c) diag[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
   double mass = 0, tau = 1;
   auto apply_B = [&](std::size_t c, const SH9& x) -> SH9 {
     if(kind[c] == FEATURE) return lambda[c] * x;

@@ -322,28 +322,7 @@ CGAL_HM_INLINE double hausdorff_distance(const Triangle_soup& a, const Triangle_
   auto one_sided = [spacing](const Triangle_soup& from, const Triangle_soup& to) {
     std::vector<Triangle_3> tris;
     tris.reserve(to.triangles.size());
-    // long triangles (an analytic shape's few slivers) are cut into k x k pieces of the same
-    // plane: the distance is unchanged, and the tree's boxes stop overlapping everywhere
-    const double longest = 16 * spacing;
-    for(const auto& t : to.triangles)
-    {
-      const Point_3 &p = to.points[t[0]], &q = to.points[t[1]], &r = to.points[t[2]];
-      const double l = std::sqrt((std::max)({CGAL::squared_distance(p, q), CGAL::squared_distance(q, r),
-                                             CGAL::squared_distance(r, p)}));
-      const int k = (std::min)((std::max)(int(std::ceil(l / longest)), 1), 256);
-      if(k == 1) { tris.emplace_back(p, q, r); continue; }
-      auto at = [&](int i, int j) {
-        const double u = double(i) / k, w = double(j) / k, s = 1. - u - w;
-        return Point_3(s * p.x() + u * q.x() + w * r.x(), s * p.y() + u * q.y() + w * r.y(),
-                       s * p.z() + u * q.z() + w * r.z());
-      };
-      for(int i = 0; i < k; ++i)
-        for(int j = 0; i + j < k; ++j)
-        {
-          tris.emplace_back(at(i, j), at(i + 1, j), at(i, j + 1));
-          if(i + j + 2 <= k) tris.emplace_back(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-        }
-    }
+    for(const auto& t : to.triangles) tris.emplace_back(to.points[t[0]], to.points[t[1]], to.points[t[2]]);
     if(tris.empty()) return std::numeric_limits<double>::infinity();
     Tree tree(tris.begin(), tris.end());
     tree.accelerate_distance_queries();

@@ -60,8 +60,7 @@ inline Triangle_soup surface_mesh_to_soup(Surface_mesh& sm, const std::string& n
 inline double soup_bbox_diagonal(const Triangle_soup& s)
 {
   if(s.points.empty()) return 0;
-  CGAL::Bbox_3 b = s.points[0].bbox();
-  for(const Point_3& p : s.points) b += p.bbox();
+  const CGAL::Bbox_3 b = s.bbox();
   return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
                    CGAL::square(b.zmax() - b.zmin()));
 }
