@@ -8,6 +8,7 @@
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+#include <CGAL/Hexahedral_meshing/internal/map_untangling.h>
 
 #include "test_meshes.h"
 #include "test_support.h"
@@ -304,8 +305,79 @@ static void test_synthetic_fields()
   }
 }
 
+// The untangling on its own (map_untangling.h): the star of one free vertex inside an
+// octahedron, the vertex started far outside so that half of the eight cells are inverted.
+// The gradient must match finite differences, and the untangled star must be positive.
+static void test_untangling()
+{
+  using namespace HM::internal;
+  const Eigen::Vector3d ring[6] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  Untangling_problem p;
+  p.variables = 3;
+  // cells (v, a, b, pole): a, b consecutive on the equator, the pole up or down, oriented
+  // so that the cell is positive with v at the origin
+  std::vector<std::array<Eigen::Vector3d, 3> > cells;
+  for(int k = 0; k < 4; ++k)
+  {
+    const Eigen::Vector3d a = ring[k], b = ring[(k + 1) % 4];
+    cells.push_back({{a, b, ring[4]}});
+    cells.push_back({{b, a, ring[5]}});
+  }
+  for(const auto& t : cells)
+  {
+    // corner 0 is the free vertex: coordinate d is y[d]; corners 1..3 are constants
+    for(int l = 0; l < 4; ++l)
+      for(int d = 0; d < 3; ++d)
+      {
+        p.start.push_back(int(p.var.size()));
+        if(l == 0) { p.var.push_back(d); p.coef.push_back(1.); p.constant.push_back(0.); }
+        else p.constant.push_back(t[l - 1][d]);
+      }
+    // the reference cell is the same tet with v at the origin: G = inverse of its edge matrix
+    Eigen::Matrix3d E;
+    for(int l = 0; l < 3; ++l) E.col(l) = t[l];
+    Eigen::Matrix<double, 4, 3> G;
+    const Eigen::Matrix3d Ei = E.inverse();
+    G.row(0) = -Ei.colwise().sum();
+    G.bottomRows<3>() = Ei;
+    p.G.push_back(G);
+    p.weight.push_back(1.);
+    p.active.push_back(1);
+  }
+  p.start.push_back(int(p.var.size()));
+  auto min_det = [&](const std::vector<double>& y) {
+    double md;
+    untangling_energy(p, y, 1e-12, nullptr, md);
+    return md;
+  };
+  std::vector<double> y = {3., 0.4, 0.2};
+  HM_CHECK(min_det(y) < 0);
+  // gradient against central differences, at a tangled point and a small eps
+  for(double eps : {0.5, 1e-2})
+  {
+    std::vector<double> g;
+    double md;
+    untangling_energy(p, y, eps, &g, md);
+    for(int d = 0; d < 3; ++d)
+    {
+      std::vector<double> a = y, b = y;
+      a[d] += 1e-6;
+      b[d] -= 1e-6;
+      const double fd = (untangling_energy(p, a, eps, nullptr, md) - untangling_energy(p, b, eps, nullptr, md)) / 2e-6;
+      HM_CHECK_NEAR(g[d], fd, 1e-4 * std::max(1., std::abs(fd))); // central differences are good to ~1e-5 here
+    }
+  }
+  const Untangling_info info = untangle_map(p, y, 2000);
+  std::cout << "untangling: min det " << info.min_det_before << " -> " << info.min_det_after << " in "
+            << info.lbfgs_iterations << " iterations, vertex at " << y[0] << " " << y[1] << " " << y[2] << std::endl;
+  HM_CHECK(info.min_det_before < 0);
+  HM_CHECK(min_det(y) > 0);
+  HM_CHECK(std::abs(y[0]) < 1 && std::abs(y[1]) < 1 && std::abs(y[2]) < 1);
+}
+
 int main()
 {
+  test_untangling();
   test_cube_affine();
   test_synthetic_fields();
   test_models();

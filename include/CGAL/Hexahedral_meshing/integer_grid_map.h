@@ -42,6 +42,10 @@ struct Map_options
   /// continuous ones re-solved with the one factorisation) and keep a step that lowers the
   /// number of flipped cells, for at most this many passes over the variables (0: none)
   int integer_search_passes = 2;
+  /// if cells are still flipped: L-BFGS iterations (at most) of the untangling, which
+  /// minimises a barrier energy (Garanzha et al. 2021) in the continuous variables with
+  /// the integers kept; the result is kept if fewer cells are flipped (0: none)
+  int untangling_iterations = 3000;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
   int straighten_iterations = 20;
@@ -91,8 +95,12 @@ struct Map_info
   /// integer constraints that elimination could not keep integral (expected 0)
   long relaxed_integer_constraints = 0;
   long rounding_steps = 0, stiffening_rounds = 0;
+  /// integers of interior vertices moved off a boundary plane they had rounded onto
+  long clearance_moves = 0;
   /// integer steps kept by the search after stiffening (`Map_options::integer_search_passes`)
   long integer_search_moves = 0;
+  /// L-BFGS iterations of the untangling and the flipped cells it repaired
+  long untangling_iterations = 0, untangled_cells = 0;
   /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
   /// exact predicate on the final parameters
   long flipped_cells = 0, degenerate_cells = 0;
@@ -102,7 +110,7 @@ struct Map_info
   /// the parameter-space volume sum_t |det J_t| vol_t (about the number of hexes)
   double parameter_volume = 0;
   double seconds_cut = 0, seconds_elimination = 0, seconds_factor = 0, seconds_rounding = 0,
-         seconds_stiffening = 0, seconds = 0;
+         seconds_stiffening = 0, seconds_untangling = 0, seconds = 0;
   std::string solver;
 };
 

@@ -7,6 +7,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_INTEGER_GRID_MAP_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
+#include <CGAL/Hexahedral_meshing/internal/map_untangling.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
 #include <CGAL/Hexahedral_meshing/internal/sparse_cholesky.h>
@@ -768,6 +769,64 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       }
     }
     y = solution_for(z);
+
+    // ---- 6b. boundary clearance: a singular line one layer under the boundary rounds onto
+    // the boundary's integer plane if it is closer to it than h/2, and that flattens the
+    // cells between them for good (no continuous value can open them again).  An interior
+    // vertex whose pinned coordinate (a function of integers only) equals that of a
+    // boundary vertex of the same cell takes the other integer next to its continuous
+    // value, away from the plane; each integer moves at most once.
+    std::vector<char> on_boundary(m.points.size(), 0);
+    for(int c = 0; c < nc; ++c)
+      for(int i = 0; i < 4; ++i)
+        if(m.neighbors[c][i] < 0)
+          for(int l : Tetrahedral_mesh::facet_local_vertices(i)) on_boundary[m.cells[c][l]] = 1;
+    std::vector<int> int_pos(nfree, -1);
+    for(int i = 0; i < mi; ++i) int_pos[int_free[i]] = i;
+    std::vector<char> moved(mi, 0);
+    std::vector<Term> cx[4];
+    double cc[4];
+    for(int pass = 0; pass < 4; ++pass)
+    {
+      std::vector<int> shift;
+      for(int c = 0; c < nc; ++c)
+        for(int d = 0; d < 3; ++d)
+        {
+          bool pinned[4];
+          double value[4];
+          for(int l = 0; l < 4; ++l)
+          {
+            corner_expression(c, l, d, cx[l], cc[l]);
+            pinned[l] = true;
+            value[l] = cc[l];
+            for(const Term& t : cx[l])
+            {
+              if(int_pos[t.var] < 0) { pinned[l] = false; break; }
+              value[l] += t.c * z[int_pos[t.var]];
+            }
+          }
+          for(int li = 0; li < 4; ++li)
+          {
+            if(on_boundary[m.cells[c][li]] || !pinned[li] || cx[li].size() != 1) continue;
+            const int u = int_pos[cx[li][0].var];
+            if(moved[u] || yI0[u] == z[u]) continue;
+            for(int lb = 0; lb < 4; ++lb)
+            {
+              if(lb == li || !on_boundary[m.cells[c][lb]] || !pinned[lb] || value[lb] != value[li]) continue;
+              bool shares = false;
+              for(const Term& t : cx[lb]) shares = shares || t.var == cx[li][0].var;
+              if(shares) continue;
+              moved[u] = 1;
+              shift.push_back(u);
+              break;
+            }
+          }
+        }
+      if(shift.empty()) break;
+      for(int u : shift) z[u] += yI0[u] > z[u] ? 1 : -1;
+      info.clearance_moves += long(shift.size());
+      y = solution_for(z);
+    }
   }
   info.seconds_rounding = timer.time();
   timer.reset();
@@ -885,6 +944,76 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     }
   }
   info.seconds_stiffening = timer.time();
+  timer.reset();
+
+  // ---- 8c. untangling: the quadratic energy does not resist inversion; with the integers
+  // kept, the continuous variables minimise a barrier energy that does (map_untangling.h).
+  // Cells with a coordinate fixed on all four corners cannot change volume and are left out.
+  if(options.round && info.flipped_cells > 0 && options.untangling_iterations > 0)
+  {
+    std::vector<int> cont(nfree, -1), cont_vars;
+    for(int k = 0; k < nfree; ++k)
+      if(!is_integer[free_vars[k]])
+      {
+        cont[k] = int(cont_vars.size());
+        cont_vars.push_back(k);
+      }
+    Untangling_problem up;
+    up.variables = int(cont_vars.size());
+    up.start.reserve(std::size_t(12) * nc + 1);
+    up.constant.reserve(std::size_t(12) * nc);
+    up.G.resize(nc);
+    up.weight.resize(nc);
+    up.active.assign(nc, 1);
+    std::vector<Term> ex;
+    double ec;
+    for(int c = 0; c < nc; ++c)
+    {
+      std::array<bool, 3> fixed_axis = {{true, true, true}};
+      std::array<double, 3> value = {{0, 0, 0}};
+      for(int l = 0; l < 4; ++l)
+        for(int d = 0; d < 3; ++d)
+        {
+          corner_expression(c, l, d, ex, ec);
+          up.start.push_back(int(up.var.size()));
+          for(const Term& t : ex)
+          {
+            if(cont[t.var] < 0) ec += t.c * y[t.var];
+            else
+            {
+              up.var.push_back(cont[t.var]);
+              up.coef.push_back(t.c);
+            }
+          }
+          up.constant.push_back(ec);
+          if(int(up.var.size()) > up.start.back() || (l > 0 && ec != value[d])) fixed_axis[d] = false;
+          value[d] = ec;
+        }
+      if(fixed_axis[0] || fixed_axis[1] || fixed_axis[2]) up.active[c] = 0;
+      up.G[c] = grads[c] * targets[c].inverse();
+      up.weight[c] = vols[c] / total_volume;
+    }
+    up.start.push_back(int(up.var.size()));
+    std::vector<double> yc(cont_vars.size());
+    for(std::size_t k = 0; k < cont_vars.size(); ++k) yc[k] = y[cont_vars[k]];
+    const Untangling_info ui = untangle_map(up, yc, options.untangling_iterations);
+    info.untangling_iterations = ui.lbfgs_iterations;
+    std::vector<double> yy = y;
+    for(std::size_t k = 0; k < cont_vars.size(); ++k) yy[cont_vars[k]] = yc[k];
+    sanitize(yy);
+    std::vector<std::array<Eigen::Vector3d, 4> > p2;
+    evaluate(yy, p2);
+    long fl, dg;
+    count_orientation(p2, fl, dg, nullptr);
+    if(fl < info.flipped_cells)
+    {
+      info.untangled_cells = info.flipped_cells - fl;
+      y = yy;
+      info.energy = evaluate(y, par);
+      count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
+    }
+  }
+  info.seconds_untangling = timer.time();
 
   // ---- 9. the map: corner parameters, transitions and translations read off them
   map.parameters = par;

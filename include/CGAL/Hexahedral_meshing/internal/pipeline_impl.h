@@ -237,6 +237,10 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
       rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
+      rep.details.emplace_back("map_clearance_moves", double(mi.clearance_moves));
+      rep.details.emplace_back("map_untangling_iterations", double(mi.untangling_iterations));
+      rep.details.emplace_back("map_untangled_cells", double(mi.untangled_cells));
+      rep.details.emplace_back("map_untangling_seconds", mi.seconds_untangling);
       rep.details.emplace_back("map_energy_continuous", mi.energy_continuous);
       rep.details.emplace_back("map_energy", mi.energy);
       rep.details.emplace_back("map_parameter_volume", mi.parameter_volume);
@@ -244,7 +248,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_rounding_seconds", mi.seconds_rounding);
       if(mi.flipped_cells > 0)
         throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
-                                  " cells are flipped in parameter space after rounding and stiffening "
+                                  " cells are flipped in parameter space after rounding, stiffening and untangling "
                                   "(try a smaller --hex-size or a finer --tet-size)");
       finish_stage(STAGE_MAP, timer.time(),
                    std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
