@@ -44,7 +44,8 @@ struct Map_options
   int integer_search_passes = 2;
   /// if cells are still flipped: L-BFGS iterations (at most) of the untangling, which
   /// minimises a barrier energy (Garanzha et al. 2021) in the continuous variables with
-  /// the integers kept; the result is kept if fewer cells are flipped (0: none)
+  /// the integers kept; the result is kept if fewer cells are flipped (0: none).  Above
+  /// 10k cells the budget shrinks to 3e7 / cells iterations (about 10 s on one core)
   int untangling_iterations = 3000;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices

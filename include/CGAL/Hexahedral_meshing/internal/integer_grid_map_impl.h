@@ -996,7 +996,11 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     up.start.push_back(int(up.var.size()));
     std::vector<double> yc(cont_vars.size());
     for(std::size_t k = 0; k < cont_vars.size(); ++k) yc[k] = y[cont_vars[k]];
-    const Untangling_info ui = untangle_map(up, yc, options.untangling_iterations);
+    // the budget shrinks on large meshes: at most ~3e7 cell evaluations (about 10 s here),
+    // so a map that cannot be untangled does not cost minutes
+    const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
+    const int budget = int(std::min<long>(options.untangling_iterations, std::max(1L, 30000000L / active)));
+    const Untangling_info ui = untangle_map(up, yc, budget);
     info.untangling_iterations = ui.lbfgs_iterations;
     std::vector<double> yy = y;
     for(std::size_t k = 0; k < cont_vars.size(); ++k) yy[cont_vars[k]] = yc[k];
