@@ -243,6 +243,17 @@ inline int aligned_axis(OG::Element P, int r)
   return r;
 }
 
+// 1 for the vertices of boundary facets
+inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)
+{
+  std::vector<char> on_boundary(m.points.size(), 0);
+  for(std::size_t c = 0; c < m.number_of_cells(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+        for(int v : m.facet(int(c), i)) on_boundary[v] = 1;
+  return on_boundary;
+}
+
 // R^T x for a signed permutation R (exact)
 inline Eigen::Vector3d transpose_apply(OG::Element R, const Eigen::Vector3d& x)
 {
@@ -776,11 +787,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     // vertex whose pinned coordinate (a function of integers only) equals that of a
     // boundary vertex of the same cell takes the other integer next to its continuous
     // value, away from the plane; each integer moves at most once.
-    std::vector<char> on_boundary(m.points.size(), 0);
-    for(int c = 0; c < nc; ++c)
-      for(int i = 0; i < 4; ++i)
-        if(m.neighbors[c][i] < 0)
-          for(int l : Tetrahedral_mesh::facet_local_vertices(i)) on_boundary[m.cells[c][l]] = 1;
+    const std::vector<char> on_boundary = boundary_vertex_flags(m);
     std::vector<int> int_pos(nfree, -1);
     for(int i = 0; i < mi; ++i) int_pos[int_free[i]] = i;
     std::vector<char> moved(mi, 0);
@@ -852,10 +859,16 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       if(bad) (*bad)[c] = (o == CGAL::NEGATIVE);
     }
   };
-  sanitize(y);
-  info.energy = evaluate(y, par);
+  // a candidate: sanitised, then its corner parameters, orientation counts and energy
+  auto assess = [&](std::vector<double>& yy, std::vector<std::array<Eigen::Vector3d, 4> >& p, long& flipped,
+                    long& degenerate, std::vector<char>* bad) {
+    sanitize(yy);
+    const double e = evaluate(yy, p);
+    count_orientation(p, flipped, degenerate, bad);
+    return e;
+  };
   std::vector<char> bad(nc, 0);
-  count_orientation(par, info.flipped_cells, info.degenerate_cells, &bad);
+  info.energy = assess(y, par, info.flipped_cells, info.degenerate_cells, &bad);
 
   // ---- 8. stiffening (Bommes et al. 2009): raise the weight of flipped cells and
   // their neighbours and re-solve the continuous variables with the integers kept
@@ -888,11 +901,9 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       std::vector<double> yy = y;
       for(int k = 0; k < nfree; ++k)
         if(reduced[k] >= 0) yy[k] = yc[reduced[k]];
-      sanitize(yy);
       std::vector<std::array<Eigen::Vector3d, 4> > p2;
-      evaluate(yy, p2);
       long fl, dg;
-      count_orientation(p2, fl, dg, &bad);
+      assess(yy, p2, fl, dg, &bad);
       if(fl < best_flipped)
       {
         best_flipped = fl;
@@ -919,11 +930,9 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
           std::vector<double> zt = z;
           zt[u] += d;
           std::vector<double> yy = solution_for(zt);
-          sanitize(yy);
           std::vector<std::array<Eigen::Vector3d, 4> > p2;
-          evaluate(yy, p2);
           long fl, dg;
-          count_orientation(p2, fl, dg, nullptr);
+          assess(yy, p2, fl, dg, nullptr);
           if(fl < best)
           {
             best = fl;
@@ -1004,17 +1013,17 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     info.untangling_iterations = ui.lbfgs_iterations;
     std::vector<double> yy = y;
     for(std::size_t k = 0; k < cont_vars.size(); ++k) yy[cont_vars[k]] = yc[k];
-    sanitize(yy);
     std::vector<std::array<Eigen::Vector3d, 4> > p2;
-    evaluate(yy, p2);
     long fl, dg;
-    count_orientation(p2, fl, dg, nullptr);
+    const double e = assess(yy, p2, fl, dg, nullptr);
     if(fl < info.flipped_cells)
     {
       info.untangled_cells = info.flipped_cells - fl;
-      y = yy;
-      info.energy = evaluate(y, par);
-      count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
+      y.swap(yy);
+      par.swap(p2);
+      info.energy = e;
+      info.flipped_cells = fl;
+      info.degenerate_cells = dg;
     }
   }
   info.seconds_untangling = timer.time();
@@ -1068,11 +1077,7 @@ CGAL_HM_INLINE std::size_t straighten_singular_lines(Tetrahedral_mesh& m, const 
       ++degree[v];
     }
   }
-  std::vector<char> on_boundary(nv, 0);
-  for(std::size_t c = 0; c < m.number_of_cells(); ++c)
-    for(int i = 0; i < 4; ++i)
-      if(m.neighbors[c][i] < 0)
-        for(int v : m.facet(int(c), i)) on_boundary[v] = 1;
+  const std::vector<char> on_boundary = boundary_vertex_flags(m);
   std::vector<int> movable;
   for(std::size_t v = 0; v < nv; ++v)
     if(degree[v] == 2 && !on_boundary[v]) movable.push_back(int(v));

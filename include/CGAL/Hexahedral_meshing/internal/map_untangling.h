@@ -148,7 +148,9 @@ inline int untangling_lbfgs(const Untangling_problem& p, std::vector<double>& y,
     double slope = 0;
     for(int i = 0; i < n; ++i) slope -= g[i] * dir[i];
     if(!(slope < 0))
-    { // not a descent direction: restart from the gradient
+    {
+      if(S.empty()) break; // the gradient itself vanishes: a minimum
+      // not a descent direction: restart from the gradient
       S.clear(); Yd.clear(); rho.clear();
       continue;
     }
@@ -181,7 +183,7 @@ inline int untangling_lbfgs(const Untangling_problem& p, std::vector<double>& y,
 
 // untangles y in place: eps shrinks as in Garanzha et al. (2021, Algorithm 1) until every
 // active cell has a positive determinant and the energy has settled, or the budget of
-// L-BFGS iterations is spent (outer iterations count one each, so that it ends)
+// L-BFGS iterations is spent
 inline Untangling_info untangle_map(const Untangling_problem& p, std::vector<double>& y, int max_lbfgs_iterations)
 {
   Untangling_info info;
@@ -194,7 +196,9 @@ inline Untangling_info untangle_map(const Untangling_problem& p, std::vector<dou
   while(info.lbfgs_iterations < max_lbfgs_iterations)
   {
     ++info.outer_iterations;
-    info.lbfgs_iterations += 1 + untangling_lbfgs(p, y, eps, std::min(200, max_lbfgs_iterations - info.lbfgs_iterations));
+    // an outer step counts at least one iteration, so that the loop ends within the budget
+    const int budget = std::min(200, max_lbfgs_iterations - info.lbfgs_iterations);
+    info.lbfgs_iterations += std::max(1, untangling_lbfgs(p, y, eps, budget));
     const double E = untangling_energy(p, y, eps, nullptr, md);
     const double sigma = std::max(1. - E / E_prev, 0.1);
     const double mu = (1 - sigma) * untangling_chi(md, eps);
