@@ -200,6 +200,30 @@ static void test_crossing_sheets()
   HM_CHECK(!after.edges.empty());
 }
 
+static void test_mixed_zigzag()
+{
+  // a sheet of quarter turns on one unit square of the plane z = 2 that touches the face
+  // x = 0: its loop runs inside and, for one edge, on the flat face.  At a corner on the
+  // face an interior edge and that surface edge (no feature) lie in one facet with equal
+  // types: a mixed zigzag, removed like the others, after which nothing of the loop is left
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  const std::size_t sharp_edges = HM::compute_singularity_graph(m).edges.size(); // the cube's own
+  const auto sheet = plane_facets(m, 2, 2., [](const double* c) { return c[0] < 1 && c[1] > 1 && c[1] < 2; });
+  HM_CHECK_EQ(sheet.size(), std::size_t(2));
+  for(const auto& f : sheet) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(2, 1));
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  long mixed = 0, smooth_surface = 0;
+  for(const HM::Zigzag& z : before.zigzags) mixed += z.mixed;
+  for(const HM::Singular_edge& e : before.edges)
+    smooth_surface += e.surface && !m.is_feature_edge(e.vertices[0], e.vertices[1]);
+  HM_CHECK_EQ(smooth_surface, 1L);
+  HM_CHECK(mixed > 0);
+  HM_CHECK(HM::remove_zigzags(m) > 0);
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM_CHECK_EQ(after.counts().zigzag_inner + after.counts().zigzag_surface, 0L);
+  HM_CHECK_EQ(after.edges.size(), sharp_edges);
+}
+
 static void test_compound_loop()
 {
   // two sheets on the same square: its boundary loop carries Rx * Rz, a body-diagonal
@@ -290,6 +314,7 @@ int main()
   test_atomic_operation();
   test_zigzag_staircase();
   test_crossing_sheets();
+  test_mixed_zigzag();
   test_compound_loop();
   test_models();
   return hm_test::finish("test_correction");

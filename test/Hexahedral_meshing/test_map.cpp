@@ -199,8 +199,11 @@ static void test_models()
     const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
     std::cout << md.name << ": " << p.mesh.cells.size() << " tets, " << info.free_variables << " unknowns, "
               << info.integer_variables << " integer, " << info.patches << " patches, flipped " << info.flipped_cells
-              << ", degenerate " << info.degenerate_cells << ", energy " << info.energy << ", " << info.seconds << " s"
-              << std::endl;
+              << ", degenerate " << info.degenerate_cells << " (pinned by the constraints " << info.pinned_cells
+              << "), energy " << info.energy << ", " << info.seconds << " s" << std::endl;
+    // a cell flat in every solution is flat in this one; the cube's field pins nothing
+    HM_CHECK(info.pinned_cells <= info.degenerate_cells);
+    if(md.name == "cube") HM_CHECK_EQ(info.pinned_cells, 0L);
     check_exact(p.mesh, p.graph, map, md.name);
     HM_CHECK_EQ(info.relaxed_integer_constraints, 0L);
     HM_CHECK(info.redundant_constraints > 0); // transitions around regular edges repeat each other

@@ -211,6 +211,17 @@ namespace internal {
 // Mesh_3 complex) the patch of a neighbouring boundary facet, and keeps only the feature
 // edges and corners that lie on the boundary.  The adjacency must be built.
 CGAL_HM_INLINE void complete_boundary_annotations(Tetrahedral_mesh& m);
+
+// 1 for the vertices of boundary facets.  The adjacency must be built.
+inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)
+{
+  std::vector<char> on_boundary(m.points.size(), 0);
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+        for(int v : m.facet(int(c), i)) on_boundary[v] = 1;
+  return on_boundary;
+}
 } // namespace internal
 
 /// \ingroup PkgHexahedralMeshingRef

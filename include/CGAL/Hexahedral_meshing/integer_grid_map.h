@@ -105,6 +105,11 @@ struct Map_info
   /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
   /// exact predicate on the final parameters
   long flipped_cells = 0, degenerate_cells = 0;
+  /// cells the constraints alone make flat (one coordinate with the same expression in the
+  /// free variables on all four corners, e.g. a singular line whose transverse coordinate
+  /// is a boundary patch's integer): a lower bound of `degenerate_cells` that only a
+  /// different singularity graph can lower
+  long pinned_cells = 0;
   /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before
   /// and after rounding
   double energy_continuous = 0, energy = 0;

@@ -86,7 +86,11 @@ struct Zigzag
   int cell = -1, facet = -1;
   std::array<int, 3> path;     ///< p, x, q
   std::array<int, 2> edges;    ///< indices into `Singularity_graph::edges`
-  bool surface = false;        ///< both edges on the boundary
+  bool surface = false;        ///< at least one edge on the boundary
+  /// one interior edge and one surface edge that is not a feature edge: an interior
+  /// line ending on the surface where it meets a surface singularity of its own type
+  /// (its axis is then tangent to the surface, which no hex mesh can follow)
+  bool mixed = false;
 };
 
 /// \ingroup PkgHexahedralMeshingRef

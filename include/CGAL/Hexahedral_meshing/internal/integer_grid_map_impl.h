@@ -243,17 +243,6 @@ inline int aligned_axis(OG::Element P, int r)
   return r;
 }
 
-// 1 for the vertices of boundary facets
-inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)
-{
-  std::vector<char> on_boundary(m.points.size(), 0);
-  for(std::size_t c = 0; c < m.number_of_cells(); ++c)
-    for(int i = 0; i < 4; ++i)
-      if(m.neighbors[c][i] < 0)
-        for(int v : m.facet(int(c), i)) on_boundary[v] = 1;
-  return on_boundary;
-}
-
 // R^T x for a signed permutation R (exact)
 inline Eigen::Vector3d transpose_apply(OG::Element R, const Eigen::Vector3d& x)
 {
@@ -612,6 +601,30 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       constant = elim.expression(v).constant;
     }
   };
+  // cells that the constraints alone make flat: one coordinate with the same expression on
+  // all four corners (a singular line pinned to a boundary plane, for instance); no
+  // rounding, stiffening or untangling can give them volume
+  {
+    std::vector<Term> ex;
+    double ec;
+    auto canonical = [&](int c, int l, int d) {
+      corner_expression(c, l, d, ex, ec);
+      std::sort(ex.begin(), ex.end(), [](const Term& a, const Term& b) { return a.var < b.var; });
+      std::vector<double> key(1, ec);
+      for(const Term& t : ex) { key.push_back(double(t.var)); key.push_back(t.c); }
+      return key;
+    };
+    for(int c = 0; c < nc; ++c)
+    {
+      bool pinned = false;
+      for(int d = 0; d < 3 && !pinned; ++d)
+      {
+        const std::vector<double> k0 = canonical(c, 0, d);
+        pinned = canonical(c, 1, d) == k0 && canonical(c, 2, d) == k0 && canonical(c, 3, d) == k0;
+      }
+      info.pinned_cells += pinned;
+    }
+  }
   info.seconds_elimination = timer.time();
   timer.reset();
 

@@ -235,6 +235,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_redundant_constraints", double(mi.redundant_constraints));
       rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
       rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
+      rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
       rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
       rep.details.emplace_back("map_clearance_moves", double(mi.clearance_moves));

@@ -501,15 +501,25 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
         // edges k = (f[k], f[k+1]) and k+1 = (f[k+1], f[k+2]) share x = f[k+1]
         const int e1 = idx[k], e2 = idx[(k + 1) % 3];
         if(e1 < 0 || e2 < 0) continue;
-        if(g.edges[e1].surface != g.edges[e2].surface) continue;
         const int p = f[k], x = f[(k + 1) % 3], q = f[(k + 2) % 3];
+        // an interior edge with a surface edge only where the surface edge is not a
+        // feature: a feature's quarter turn is wanted, a quarter turn about a tangent of a
+        // smooth part of the surface is not (it pins the line's transverse coordinate to
+        // the surface's integer, squashing the cells between them in the map)
+        const bool mixed = g.edges[e1].surface != g.edges[e2].surface;
+        if(mixed)
+        {
+          const Singular_edge& s = g.edges[e1].surface ? g.edges[e1] : g.edges[e2];
+          if(m.is_feature_edge(s.vertices[0], s.vertices[1])) continue;
+        }
         if(edge_type(m, p, x, int(c)) != edge_type(m, x, q, int(c))) continue;
         Zigzag z;
         z.cell = int(c);
         z.facet = i;
         z.path = {{p, x, q}};
         z.edges = {{e1, e2}};
-        z.surface = g.edges[e1].surface;
+        z.surface = g.edges[e1].surface || g.edges[e2].surface;
+        z.mixed = mixed;
         g.zigzags.push_back(z);
         g.edges[e1].zigzag = g.edges[e2].zigzag = true;
       }
