@@ -218,6 +218,27 @@ static void test_mixed_zigzag()
     smooth_surface += e.surface && !m.is_feature_edge(e.vertices[0], e.vertices[1]);
   HM_CHECK_EQ(smooth_surface, 1L);
   HM_CHECK(mixed > 0);
+  // the mixed one removed by hand: the atomic operation on its (interior) facet makes the
+  // interior edge and the surface edge regular together
+  for(const HM::Zigzag& z : before.zigzags)
+  {
+    if(!z.mixed) continue;
+    HM::Tetrahedral_mesh t = m;
+    const int p = z.path[0], x = z.path[1], q = z.path[2], c = z.cell;
+    HM_CHECK(t.neighbors[c][z.facet] >= 0);
+    HM_CHECK(before.edges[z.edges[0]].surface != before.edges[z.edges[1]].surface);
+    const G::Element X = HM::edge_type(t, p, x, c);
+    HM_CHECK(X != G::identity && X == HM::edge_type(t, x, q, c));
+    const std::array<int, 3> f = t.facet(c, z.facet);
+    const bool ccw = (f[0] == p && f[1] == x) || (f[1] == p && f[2] == x) || (f[2] == p && f[0] == x);
+    HM::apply_facet_transformation(t, c, z.facet, ccw ? G::inverse(X) : X);
+    HM_CHECK_EQ(int(HM::edge_type(t, p, x, c)), 0);
+    HM_CHECK_EQ(int(HM::edge_type(t, x, q, c)), 0);
+    long smooth_left = 0;
+    for(const HM::Singular_edge& e : HM::compute_singularity_graph(t).edges)
+      smooth_left += e.surface && !t.is_feature_edge(e.vertices[0], e.vertices[1]);
+    HM_CHECK_EQ(smooth_left, 0L);
+  }
   HM_CHECK(HM::remove_zigzags(m) > 0);
   const HM::Singularity_graph after = HM::compute_singularity_graph(m);
   HM_CHECK_EQ(after.counts().zigzag_inner + after.counts().zigzag_surface, 0L);

@@ -378,9 +378,68 @@ static void test_untangling()
   HM_CHECK(std::abs(y[0]) < 1 && std::abs(y[1]) < 1 && std::abs(y[2]) < 1);
 }
 
+// A sheet of quarter turns about z on one unit square of the plane z = 2 of a Kuhn cube,
+// touching the face x = 0: its edge (0,1,2)-(1,1,2) is singular with transverse
+// coordinates x and y, and x is the face's integer at (0,1,2).  The tet with three corners
+// on that face and its fourth at (1,1,2) is then flat in x in every solution: pinned.
+static void test_pinned_cells()
+{
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  const G::Element Q = G::rotation_about_axis(2, 1);
+  int sheet = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      const int nb = m.neighbors[c][i];
+      if(nb < int(c)) continue; // interior facets once (boundary ones have nb < 0)
+      double cx = 0, cy = 0;
+      bool in_plane = true;
+      for(int v : m.facet(int(c), i))
+      {
+        in_plane = in_plane && m.points[v].z() == 2.;
+        cx += m.points[v].x() / 3;
+        cy += m.points[v].y() / 3;
+      }
+      if(!in_plane || cx > 1 || cy < 1 || cy > 2) continue;
+      HM::apply_facet_transformation(m, int(c), i, Q);
+      ++sheet;
+    }
+  HM_CHECK_EQ(sheet, 2);
+  const HM::Singularity_graph g = HM::compute_singularity_graph(m);
+  HM::Map_info info;
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_size(1.), &info);
+  std::cout << "pinned line: " << info.pinned_cells << " pinned, " << info.degenerate_cells << " degenerate, "
+            << info.flipped_cells << " flipped" << std::endl;
+  HM_CHECK(info.pinned_cells > 0);
+  HM_CHECK(info.pinned_cells <= info.degenerate_cells);
+  // the tet (0,0,1) (0,0,2) (0,1,2) (1,1,2): one coordinate equal on its four corners
+  auto vertex = [](int i, int j, int k) { return (i * 5 + j) * 5 + k; };
+  std::array<int, 4> t = {{vertex(0, 0, 1), vertex(0, 0, 2), vertex(0, 1, 2), vertex(1, 1, 2)}};
+  std::sort(t.begin(), t.end());
+  int found = -1;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+  {
+    std::array<int, 4> s = m.cells[c];
+    std::sort(s.begin(), s.end());
+    if(s == t) found = int(c);
+  }
+  HM_CHECK(found >= 0);
+  if(found >= 0)
+  {
+    bool flat = false;
+    for(int d = 0; d < 3; ++d)
+    {
+      const auto& p = map.parameters[found];
+      flat = flat || (p[0][d] == p[1][d] && p[0][d] == p[2][d] && p[0][d] == p[3][d]);
+    }
+    HM_CHECK(flat);
+  }
+}
+
 int main()
 {
   test_untangling();
+  test_pinned_cells();
   test_cube_affine();
   test_synthetic_fields();
   test_models();

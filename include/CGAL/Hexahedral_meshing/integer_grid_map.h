@@ -96,8 +96,6 @@ struct Map_info
   /// integer constraints that elimination could not keep integral (expected 0)
   long relaxed_integer_constraints = 0;
   long rounding_steps = 0, stiffening_rounds = 0;
-  /// integers of interior vertices moved off a boundary plane they had rounded onto
-  long clearance_moves = 0;
   /// integer steps kept by the search after stiffening (`Map_options::integer_search_passes`)
   long integer_search_moves = 0;
   /// L-BFGS iterations of the untangling and the flipped cells it repaired

@@ -793,60 +793,6 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       }
     }
     y = solution_for(z);
-
-    // ---- 6b. boundary clearance: a singular line one layer under the boundary rounds onto
-    // the boundary's integer plane if it is closer to it than h/2, and that flattens the
-    // cells between them for good (no continuous value can open them again).  An interior
-    // vertex whose pinned coordinate (a function of integers only) equals that of a
-    // boundary vertex of the same cell takes the other integer next to its continuous
-    // value, away from the plane; each integer moves at most once.
-    const std::vector<char> on_boundary = boundary_vertex_flags(m);
-    std::vector<int> int_pos(nfree, -1);
-    for(int i = 0; i < mi; ++i) int_pos[int_free[i]] = i;
-    std::vector<char> moved(mi, 0);
-    std::vector<Term> cx[4];
-    double cc[4];
-    for(int pass = 0; pass < 4; ++pass)
-    {
-      std::vector<int> shift;
-      for(int c = 0; c < nc; ++c)
-        for(int d = 0; d < 3; ++d)
-        {
-          bool pinned[4];
-          double value[4];
-          for(int l = 0; l < 4; ++l)
-          {
-            corner_expression(c, l, d, cx[l], cc[l]);
-            pinned[l] = true;
-            value[l] = cc[l];
-            for(const Term& t : cx[l])
-            {
-              if(int_pos[t.var] < 0) { pinned[l] = false; break; }
-              value[l] += t.c * z[int_pos[t.var]];
-            }
-          }
-          for(int li = 0; li < 4; ++li)
-          {
-            if(on_boundary[m.cells[c][li]] || !pinned[li] || cx[li].size() != 1) continue;
-            const int u = int_pos[cx[li][0].var];
-            if(moved[u] || yI0[u] == z[u]) continue;
-            for(int lb = 0; lb < 4; ++lb)
-            {
-              if(lb == li || !on_boundary[m.cells[c][lb]] || !pinned[lb] || value[lb] != value[li]) continue;
-              bool shares = false;
-              for(const Term& t : cx[lb]) shares = shares || t.var == cx[li][0].var;
-              if(shares) continue;
-              moved[u] = 1;
-              shift.push_back(u);
-              break;
-            }
-          }
-        }
-      if(shift.empty()) break;
-      for(int u : shift) z[u] += yI0[u] > z[u] ? 1 : -1;
-      info.clearance_moves += long(shift.size());
-      y = solution_for(z);
-    }
   }
   info.seconds_rounding = timer.time();
   timer.reset();

@@ -238,7 +238,6 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
       rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
-      rep.details.emplace_back("map_clearance_moves", double(mi.clearance_moves));
       rep.details.emplace_back("map_untangling_iterations", double(mi.untangling_iterations));
       rep.details.emplace_back("map_untangled_cells", double(mi.untangled_cells));
       rep.details.emplace_back("map_untangling_seconds", mi.seconds_untangling);
