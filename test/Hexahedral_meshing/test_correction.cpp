@@ -245,6 +245,55 @@ static void test_mixed_zigzag()
   HM_CHECK_EQ(after.edges.size(), sharp_edges);
 }
 
+static void test_lift()
+{
+  // a sheet of quarter turns about z on the plane z = 2 over the block [1,2]x[1,3] and the
+  // triangle (0,2) (1,2) (1,3): its loop passes through the vertex (0,2,2) of the flat face
+  // x = 0 with two interior edges, its axis along the face.  The lift moves it off.
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  const auto sheet = plane_facets(m, 2, 2., [](const double* c) {
+    return (c[0] > 1 && c[0] < 2 && c[1] > 1 && c[1] < 3) || (c[0] < 1 && c[1] > 2 && c[1] < 3 && c[0] > c[1] - 2);
+  });
+  HM_CHECK_EQ(sheet.size(), std::size_t(5));
+  for(const auto& f : sheet) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(2, 1));
+  const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);
+  auto touching = [&](const HM::Singularity_graph& g) {
+    std::map<int, int> n; // boundary vertex -> interior singular edges at it
+    for(const HM::Singular_edge& e : g.edges)
+      if(!e.surface)
+        for(int v : e.vertices)
+          if(v < int(boundary.size()) && boundary[v]) ++n[v];
+    return n;
+  };
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  const auto touch_before = touching(before);
+  HM_CHECK_EQ(touch_before.size(), std::size_t(1));
+  if(!touch_before.empty())
+  {
+    const int x = touch_before.begin()->first;
+    HM_CHECK_EQ(touch_before.begin()->second, 2);
+    HM_CHECK(m.points[x] == HM::Point_3(0, 2, 2));
+  }
+  long interior_before = 0;
+  for(const HM::Singular_edge& e : before.edges) interior_before += !e.surface;
+  const std::size_t cells_before = m.cells.size();
+  const std::size_t lifts = HM::lift_singular_lines(m);
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM_CHECK_EQ(lifts, std::size_t(1));
+  HM_CHECK(touching(after).empty()); // no interior singular edge at a boundary vertex
+  HM_CHECK_EQ(after.counts().compound, 0L);
+  HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  long interior_after = 0;
+  for(const HM::Singular_edge& e : after.edges) interior_after += !e.surface;
+  HM_CHECK(interior_after >= interior_before - 1); // the loop is rerouted, not removed
+  HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
+  HM_CHECK(all_cells_positive(m));
+  std::cout << "lift: " << interior_before << " -> " << interior_after << " interior singular edges, +"
+            << m.cells.size() - cells_before << " cells" << std::endl;
+  // nothing left to lift: a second call changes nothing
+  HM_CHECK_EQ(HM::lift_singular_lines(m), std::size_t(0));
+}
+
 static void test_compound_loop()
 {
   // two sheets on the same square: its boundary loop carries Rx * Rz, a body-diagonal
@@ -286,7 +335,7 @@ static void check_corrected(HM::Tetrahedral_mesh& m, const std::string& name)
   for(const Eigen::Matrix3d& F : m.frames) HM_CHECK((F.transpose() * F - Eigen::Matrix3d::Identity()).norm() < 1e-9);
   std::cout << name << ": " << before.counts().compound << " compound, " << before.counts().zigzag_inner << "+"
             << before.counts().zigzag_surface << " zigzags -> " << info.zigzag_removals << " removals, "
-            << info.compound_splits << " splits (+" << info.cells_added << " cells), " << info.surface_relabels
+            << info.compound_splits << " splits, " << info.line_lifts << " lifts (+" << info.cells_added << " cells), " << info.surface_relabels
             << " relabels; matched angle " << info.matched_angle_before << " -> " << info.matched_angle_after_correction
             << " -> " << info.matched_angle_after_resmoothing << "; fix " << info.seconds_fix << " s, resmoothing "
             << info.seconds_resmoothing << " s" << std::endl;
@@ -336,6 +385,7 @@ int main()
   test_zigzag_staircase();
   test_crossing_sheets();
   test_mixed_zigzag();
+  test_lift();
   test_compound_loop();
   test_models();
   return hm_test::finish("test_correction");

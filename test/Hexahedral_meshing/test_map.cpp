@@ -84,14 +84,15 @@ struct Prepared
   HM::Singularity_graph graph;
 };
 
-static Prepared prepare(const HM::Triangle_soup& surface, double tet_size)
+static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
+                        const HM::Correction_options& co = HM::Correction_options())
 {
   Prepared p;
   p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size));
   HM::refine_boundary_cells(p.mesh);
   HM::compute_frame_field(p.mesh);
   HM::compute_matchings(p.mesh);
-  p.graph = HM::correct_singularities(p.mesh);
+  p.graph = HM::correct_singularities(p.mesh, co);
   HM::straighten_singular_lines(p.mesh, p.graph);
   return p;
 }
@@ -436,10 +437,55 @@ static void test_pinned_cells()
   }
 }
 
+// Fandisk's singular lines run through smooth boundary vertices with their axis along the
+// surface, which pins them to the boundary plane.  Lifting them off (correction) must lower
+// the cells the constraints make flat; where a lifted line lies one tet layer under the
+// face, the guarded rounding must keep it off the face's integer and be kept only if it
+// does better than the plain rounding.
+static void test_lifted_lines_and_guards()
+{
+  const HM::Triangle_soup fandisk = HM::IO::read_surface(data_dir + "/fandisk.off");
+  HM::Map_options mo;
+  mo.stiffening_rounds = 0; // the rounding alone is compared
+  mo.integer_search_passes = 0;
+  mo.untangling_iterations = 0;
+  HM::Correction_options no_lift;
+  no_lift.lift_lines = false;
+  long pinned[2] = {0, 0};
+  for(int lift = 0; lift < 2; ++lift)
+  {
+    Prepared p = prepare(fandisk, 0.025, lift ? HM::Correction_options() : no_lift);
+    mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+    mo.separation_guards = true;
+    HM::Map_info guarded, plain;
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &guarded);
+    mo.separation_guards = false;
+    HM::compute_integer_grid_map(p.mesh, p.graph, mo, &plain);
+    pinned[lift] = guarded.pinned_cells;
+    std::cout << "fandisk 0.025, lifts " << lift << ": pinned " << guarded.pinned_cells << ", guards "
+              << guarded.separation_guards << " (" << guarded.guarded_roundings << " roundings moved): flipped "
+              << guarded.flipped_cells << " degenerate " << guarded.degenerate_cells << ", without guards "
+              << plain.flipped_cells << " / " << plain.degenerate_cells << std::endl;
+    HM_CHECK_EQ(guarded.pinned_cells, plain.pinned_cells); // the guards act on the rounding only
+    HM_CHECK(guarded.flipped_cells < plain.flipped_cells ||
+             (guarded.flipped_cells == plain.flipped_cells && guarded.degenerate_cells <= plain.degenerate_cells));
+    if(lift)
+    {
+      // the lifted lines lie one tet layer under a face: guards exist and were used
+      HM_CHECK(guarded.separation_guards > 0);
+      HM_CHECK(guarded.guarded_roundings > 0);
+      HM_CHECK(guarded.degenerate_cells < plain.degenerate_cells);
+    }
+    check_exact(p.mesh, p.graph, map, "fandisk 0.025");
+  }
+  HM_CHECK(pinned[1] < pinned[0]);
+}
+
 int main()
 {
   test_untangling();
   test_pinned_cells();
+  test_lifted_lines_and_guards();
   test_cube_affine();
   test_synthetic_fields();
   test_models();

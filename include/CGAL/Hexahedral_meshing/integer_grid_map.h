@@ -38,6 +38,12 @@ struct Map_options
   bool boundary_constraints = true;
   /// rounds of local stiffening against flipped cells after the rounding
   int stiffening_rounds = 5;
+  /// also round with separation guards, and keep that rounding if it flips fewer cells
+  /// (then: makes fewer degenerate): where a cell's extent along one coordinate depends on
+  /// integer variables alone (a boundary plane and a singular line one tet layer inside,
+  /// two lines), its largest corner difference is rounded to at least 1 with the
+  /// continuous minimiser's sign instead of to 0, which would flatten the cell
+  bool separation_guards = true;
   /// if cells are still flipped: try every integer variable one step up and down (the
   /// continuous ones re-solved with the one factorisation) and keep a step that lowers the
   /// number of flipped cells, for at most this many passes over the variables (0: none)
@@ -96,6 +102,9 @@ struct Map_info
   /// integer constraints that elimination could not keep integral (expected 0)
   long relaxed_integer_constraints = 0;
   long rounding_steps = 0, stiffening_rounds = 0;
+  /// separation guards (`Map_options::separation_guards`), and the roundings they moved
+  /// off the nearest integer if the guarded rounding was kept (0 if the plain one was better)
+  long separation_guards = 0, guarded_roundings = 0;
   /// integer steps kept by the search after stiffening (`Map_options::integer_search_passes`)
   long integer_search_moves = 0;
   /// L-BFGS iterations of the untangling and the flipped cells it repaired

@@ -36,6 +36,9 @@ struct Correction_options
 {
   bool remove_zigzags = true;
   bool split_compounds = true;
+  /// move interior singular lines off the smooth boundary vertices they run through
+  /// (`lift_singular_lines()`)
+  bool lift_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (§6.4)
   bool resmooth = true;
   /// Gauss-Seidel sweeps of the re-smoothing on rotations
@@ -55,6 +58,8 @@ struct Correction_info
 {
   Singularity_counts before, after;
   long zigzag_removals = 0, compound_splits = 0, cells_added = 0;
+  /// boundary vertices taken off the singular lines by `lift_singular_lines()`
+  long line_lifts = 0;
   /// boundary facets given a new ghost transition to make their surface edges admissible
   long surface_relabels = 0;
   /// extra fix-and-re-smooth passes run because re-smoothing changed a surface edge's type
@@ -71,6 +76,23 @@ struct Correction_info
 /// x-q regular and gives q-p the type X^-1 Y.  Every step lowers the number of singular
 /// edges (asserted).  Returns the number of operations.
 CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// lifts singular lines off the surface.  A line through a boundary vertex x off the
+/// features (two singular edges p-x and x-q, at least one interior, x not a singular
+/// boundary vertex) has its axis tangent to the surface at x, so its transverse coordinate
+/// would have to equal the boundary's integer there and along the whole line: every cell
+/// between the line and that face would be flat in the map (`Map_info::pinned_cells`).
+/// The line is moved across the fan of x to a path p v_1 ... q through interior vertices
+/// that no singular edge touches (the fan sweep of the compound split, undone unless every
+/// edge at x ends up regular); if the ring has no such path, its link edges off the surface
+/// are split once at their midpoints and the sweep is tried again.  Only lines whose ends
+/// are all proper (smooth boundary vertices with an admissible angle defect) are lifted:
+/// a line that also ends at a feature vertex or at a vertex without defect stays on a
+/// boundary plane anyway, and lifting only joins more of it to that plane.  Surface
+/// singular edges off the features count as part of their line.  Returns the number of
+/// lifts.
+CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// splits compound edges (§5.3): at an end node x of a compound polyline with an

@@ -21,7 +21,9 @@
 #include <deque>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace CGAL {
@@ -748,6 +750,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     for(int i = 0; i < mi; ++i) yy[int_free[i]] = zi[i];
     return yy;
   };
+  std::vector<double> z_guarded; // the guarded rounding, if it differs from the plain one
+  long guard_moves = 0;
   if(options.round && mi > 0)
   {
     Eigen::MatrixXd S(mi, mi);
@@ -765,32 +769,131 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     S0_ldlt.compute(S0);
     Eigen::VectorXd v(mi);
     for(int i = 0; i < mi; ++i) yI0[i] = v[i] = y0[int_free[i]];
-    std::vector<int> remaining(mi);
-    std::iota(remaining.begin(), remaining.end(), 0);
-    while(!remaining.empty())
+    // separation guards: where the extent of a cell along one coordinate depends on
+    // integer variables alone (its four corners on a boundary plane and a singular line,
+    // say), rounding those integers alike flattens the cell.  The corner difference that
+    // is largest in the continuous minimiser keeps its sign and becomes at least 1.
+    struct Guard { std::vector<std::pair<int, double> > terms; double constant; double sign; };
+    std::vector<Guard> guards;
+    std::vector<std::vector<int> > guards_of(mi);
+    if(options.separation_guards)
     {
-      // the variable closest to an integer (lowest index on ties: deterministic)
-      std::size_t best = 0;
-      double best_d = 2;
-      for(std::size_t k = 0; k < remaining.size(); ++k)
+      std::vector<int> int_pos(nfree, -1);
+      for(int i = 0; i < mi; ++i) int_pos[int_free[i]] = i;
+      std::set<std::vector<double> > seen;
+      std::vector<Term> e0, el;
+      double c0, cl;
+      for(int c = 0; c < nc; ++c)
+        for(int d = 0; d < 3; ++d)
+        {
+          corner_expression(c, 0, d, e0, c0);
+          Guard best;
+          double best_value = 0;
+          bool integral = true;
+          for(int l = 1; l < 4 && integral; ++l)
+          {
+            corner_expression(c, l, d, el, cl);
+            std::map<int, double> diff;
+            for(const Term& t : el) diff[t.var] += t.c;
+            for(const Term& t : e0) diff[t.var] -= t.c;
+            Guard gd;
+            gd.constant = cl - c0;
+            for(const auto& t : diff)
+            {
+              if(std::abs(t.second) < 1e-12) continue;
+              if(int_pos[t.first] < 0) { integral = false; break; }
+              gd.terms.push_back({int_pos[t.first], t.second});
+            }
+            double value = gd.constant;
+            for(const auto& t : gd.terms) value += t.second * y0[int_free[t.first]];
+            if(integral && !gd.terms.empty() && std::abs(value) > std::abs(best_value))
+            {
+              best_value = value;
+              best = std::move(gd);
+            }
+          }
+          if(!integral || best.terms.empty() || std::abs(best_value) < 1e-6) continue; // no side to keep
+          best.sign = best_value > 0 ? 1. : -1.;
+          std::vector<double> key(1, best.sign * best.constant);
+          for(const auto& t : best.terms) { key.push_back(t.first); key.push_back(best.sign * t.second); }
+          if(!seen.insert(key).second) continue;
+          for(const auto& t : best.terms) guards_of[t.first].push_back(int(guards.size()));
+          guards.push_back(std::move(best));
+        }
+    }
+    info.separation_guards = long(guards.size());
+    // greedy rounding on a copy of S; with `guarded`, a rounding that would break a
+    // separation guard whose other integers are rounded takes the nearest integer that
+    // keeps them (counted in `moved`)
+    auto greedy = [&](bool guarded, long& moved) {
+      Eigen::MatrixXd Sg = S0;
+      Eigen::VectorXd vg = v;
+      std::vector<double> zg(mi, 0);
+      std::vector<char> rounded(mi, 0);
+      auto violates = [&](int u, double zu) {
+        for(int k : guards_of[u])
+        {
+          const Guard& gd = guards[k];
+          double value = gd.constant;
+          bool complete = true;
+          for(const auto& t : gd.terms)
+          {
+            if(t.first == u) value += t.second * zu;
+            else if(rounded[t.first]) value += t.second * zg[t.first];
+            else { complete = false; break; }
+          }
+          if(complete && gd.sign * value < 1 - 1e-9) return true;
+        }
+        return false;
+      };
+      moved = 0;
+      std::vector<int> remaining(mi);
+      std::iota(remaining.begin(), remaining.end(), 0);
+      while(!remaining.empty())
       {
-        const double d = std::abs(v[remaining[k]] - std::round(v[remaining[k]]));
-        if(d < best_d - 1e-12) { best_d = d; best = k; }
+        // the variable closest to an integer (lowest index on ties: deterministic)
+        std::size_t best = 0;
+        double best_d = 2;
+        for(std::size_t k = 0; k < remaining.size(); ++k)
+        {
+          const double d = std::abs(vg[remaining[k]] - std::round(vg[remaining[k]]));
+          if(d < best_d - 1e-12) { best_d = d; best = k; }
+        }
+        const int u = remaining[best];
+        remaining.erase(remaining.begin() + best);
+        zg[u] = std::round(vg[u]);
+        if(guarded && violates(u, zg[u]))
+        {
+          // the nearest integers on either side, nearest first
+          const double lo = std::floor(vg[u]), hi = lo + 1;
+          const bool low_first = vg[u] - lo < hi - vg[u];
+          const double order[4] = {low_first ? lo : hi, low_first ? hi : lo, low_first ? lo - 1 : hi + 1,
+                                   low_first ? hi + 1 : lo - 1};
+          for(double cand : order)
+            if(cand != zg[u] && !violates(u, cand)) { zg[u] = cand; ++moved; break; }
+        }
+        rounded[u] = 1;
+        const double suu = Sg(u, u);
+        if(!(suu > 1e-14)) { vg[u] = zg[u]; continue; }
+        const double step = (zg[u] - vg[u]) / suu;
+        for(int k : remaining) vg[k] += Sg(k, u) * step;
+        vg[u] = zg[u];
+        for(int a : remaining)
+        {
+          const double sa = Sg(a, u) / suu;
+          for(int b : remaining) Sg(a, b) -= sa * Sg(u, b);
+        }
       }
-      const int u = remaining[best];
-      remaining.erase(remaining.begin() + best);
-      z[u] = std::round(v[u]);
-      const double suu = S(u, u);
-      ++info.rounding_steps;
-      if(!(suu > 1e-14)) { v[u] = z[u]; continue; }
-      const double step = (z[u] - v[u]) / suu;
-      for(int k : remaining) v[k] += S(k, u) * step;
-      v[u] = z[u];
-      for(int a : remaining)
-      {
-        const double sa = S(a, u) / suu;
-        for(int b : remaining) S(a, b) -= sa * S(u, b);
-      }
+      return zg;
+    };
+    long moved = 0;
+    z = greedy(false, moved);
+    info.rounding_steps = mi;
+    if(!guards.empty())
+    {
+      z_guarded = greedy(true, moved);
+      guard_moves = moved;
+      if(z_guarded == z) z_guarded.clear();
     }
     y = solution_for(z);
   }
@@ -828,6 +931,28 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   };
   std::vector<char> bad(nc, 0);
   info.energy = assess(y, par, info.flipped_cells, info.degenerate_cells, &bad);
+  if(!z_guarded.empty())
+  {
+    // the guards are a heuristic: where the geometry leaves no room for a unit of
+    // separation they distort more than they save, so the better of the two roundings is
+    // kept (fewer flipped cells, then fewer degenerate ones; the plain one on ties)
+    std::vector<double> yy = solution_for(z_guarded);
+    std::vector<std::array<Eigen::Vector3d, 4> > p2;
+    std::vector<char> bad2(nc, 0);
+    long fl, dg;
+    const double e = assess(yy, p2, fl, dg, &bad2);
+    if(fl < info.flipped_cells || (fl == info.flipped_cells && dg < info.degenerate_cells))
+    {
+      y.swap(yy);
+      par.swap(p2);
+      bad.swap(bad2);
+      z = z_guarded;
+      info.energy = e;
+      info.flipped_cells = fl;
+      info.degenerate_cells = dg;
+      info.guarded_roundings = guard_moves;
+    }
+  }
 
   // ---- 8. stiffening (Bommes et al. 2009): raise the weight of flipped cells and
   // their neighbours and re-solve the continuous variables with the integers kept

@@ -204,11 +204,13 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     rep.tet_vertices = long(r.tets.number_of_vertices());
     rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
     rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
+    rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
     rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
     rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
     finish_stage(STAGE_CORRECTION, t_corr,
                  std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
-                   " compound splits (+" + std::to_string(corr.cells_added) + " cells); now " +
+                   " compound splits, " + std::to_string(corr.line_lifts) + " line lifts (+" +
+                   std::to_string(corr.cells_added) + " cells); now " +
                    std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
                    " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +
                    " zigzags; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
@@ -236,6 +238,8 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
       rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
       rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
+      rep.details.emplace_back("map_separation_guards", double(mi.separation_guards));
+      rep.details.emplace_back("map_guarded_roundings", double(mi.guarded_roundings));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
       rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
       rep.details.emplace_back("map_untangling_iterations", double(mi.untangling_iterations));

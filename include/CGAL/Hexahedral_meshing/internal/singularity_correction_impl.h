@@ -22,6 +22,7 @@
 #include <functional>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -112,9 +113,10 @@ inline std::vector<int> link_path(const Tetrahedral_mesh& m, const Vertex_cell_i
 }
 
 // Moves the singularity of x-p across the fan x v_j v_j+1 of `path`, cancelling edge by
-// edge, and checks the result: x-q no longer compound, x-p and the inner fan edges
-// regular, the path admissible.  On failure the matchings are restored.
-inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path)
+// edge, and checks the result: x-q no longer compound (regular with `clear_x`), x-p and
+// the inner fan edges regular, the path admissible.  On failure the matchings are restored.
+inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path,
+                      bool clear_x = false)
 {
   struct Saved { int cell, facet; G::Element old; };
   std::vector<Saved> saved;
@@ -142,7 +144,7 @@ inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x
     compound = singular && !e.admissible;
   };
   bool singular, compound;
-  if(ok) { state(x, q, singular, compound); ok = !compound; }
+  if(ok) { state(x, q, singular, compound); ok = clear_x ? !singular : !compound; }
   if(ok) { state(x, p, singular, compound); ok = !singular; }
   for(std::size_t j = 1; ok && j + 1 < path.size(); ++j) { state(x, path[j], singular, compound); ok = !singular; }
   for(std::size_t j = 0; ok && j + 1 < path.size(); ++j) { state(path[j], path[j + 1], singular, compound); ok = !compound; }
@@ -228,6 +230,126 @@ CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m)
     if(applied == 0) break;
   }
   return total;
+}
+
+namespace internal {
+
+// true if a boundary facet contains the edge a-b
+inline bool on_surface(const Tetrahedral_mesh& m, const Vertex_cell_index& index, int a, int b)
+{
+  for(int c : index.cells_of(a))
+  {
+    const int la = m.local_index(c, a), lb = m.local_index(c, b);
+    if(lb < 0) continue;
+    for(int i = 0; i < 4; ++i)
+      if(i != la && i != lb && m.neighbors[c][i] < 0) return true;
+  }
+  return false;
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m)
+{
+  using namespace internal;
+  std::size_t lifts = 0;
+  std::set<int> refined; // rings refined once already
+  // each lift takes one boundary vertex off the singular edges and adds none: bounded
+  for(int pass = 0; pass < 100000; ++pass)
+  {
+    const Singularity_graph g = compute_singularity_graph(m);
+    const std::vector<char> boundary = boundary_vertex_flags(m);
+    std::vector<char> keep(m.number_of_vertices(), 0); // feature and singular boundary vertices
+    for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
+    std::vector<char> on_feature = keep;
+    for(int v : m.feature_corners) keep[v] = 1;
+    for(const Singular_vertex& v : g.boundary_vertices) keep[v.vertex] = 1;
+    std::map<int, std::vector<int> > incident;
+    for(std::size_t e = 0; e < g.edges.size(); ++e)
+      for(int v : g.edges[e].vertices) incident[v].push_back(int(e));
+    // lines, joined through their surface edges off the features: a lift only pays if the
+    // whole line then stays off the surface, i.e. if all its ends are proper (smooth
+    // boundary vertices with an admissible angle defect, where the axis is normal).  Other
+    // ends (a feature vertex, a vertex without defect: the axis is tangent there) keep the
+    // line on a boundary plane, and lifting would only join more of it to that plane.
+    std::vector<int> line(m.number_of_vertices());
+    std::iota(line.begin(), line.end(), 0);
+    std::function<int(int)> find = [&](int v) { return line[v] == v ? v : line[v] = find(line[v]); };
+    std::map<int, int> degree;
+    for(const Singular_edge& e : g.edges)
+    {
+      if(e.surface && m.is_feature_edge(e.vertices[0], e.vertices[1])) continue;
+      line[find(e.vertices[0])] = find(e.vertices[1]);
+      ++degree[e.vertices[0]];
+      ++degree[e.vertices[1]];
+    }
+    std::vector<char> proper(m.number_of_vertices(), 0);
+    for(const Singular_vertex& v : g.boundary_vertices) proper[v.vertex] = v.admissible() && !on_feature[v.vertex];
+    std::set<int> improper_lines;
+    for(const auto& d : degree)
+      if(d.second == 1 && !proper[d.first]) improper_lines.insert(find(d.first));
+    Vertex_cell_index index(m);
+    std::set<int> touched; // the graph is stale around an earlier lift of this pass
+    std::size_t done = 0;
+    for(const auto& inc : incident)
+    {
+      const int x = inc.first;
+      if(!boundary[x] || keep[x] || inc.second.size() != 2 || touched.count(x)) continue;
+      if(improper_lines.count(find(x))) continue;
+      const Singular_edge& a = g.edges[inc.second[0]];
+      const Singular_edge& b = g.edges[inc.second[1]];
+      if(a.surface && b.surface) continue; // a surface path: lifted from its interior ends
+      if(!a.admissible || !b.admissible) continue;
+      const int p = a.vertices[0] == x ? a.vertices[1] : a.vertices[0];
+      const int q = b.vertices[0] == x ? b.vertices[1] : b.vertices[0];
+      if(touched.count(p) || touched.count(q)) continue;
+      // the new path runs through interior vertices that no singular edge touches (the
+      // vertices split_edge() adds below are such vertices)
+      auto allowed = [&](int v) {
+        return v == p || v == q || std::size_t(v) >= boundary.size() || (!boundary[v] && !incident.count(v));
+      };
+      auto try_lift = [&]() {
+        for(int dir = 0; dir < 2; ++dir)
+        {
+          const std::vector<int> path = dir == 0 ? link_path(m, index, x, p, q, allowed)
+                                                 : link_path(m, index, x, q, p, allowed);
+          if(path.size() < 2) return false;
+          if(sweep_fan(m, index, x, path, true)) return true;
+        }
+        return false;
+      };
+      bool lifted = try_lift();
+      if(!lifted && refined.insert(x).second)
+      {
+        // the ring of a boundary vertex has few interior vertices: split the edges of the
+        // link (opposite x) that are neither on the surface nor singular; their midpoints
+        // are interior vertices of the ring
+        std::set<std::pair<int, int> > link_edges;
+        for(int c : index.cells_of(x))
+        {
+          int o[3], k = 0;
+          for(int v : m.cells[c]) if(v != x) o[k++] = v;
+          for(int i = 0; i < 3; ++i)
+            for(int j = i + 1; j < 3; ++j) link_edges.insert({std::min(o[i], o[j]), std::max(o[i], o[j])});
+        }
+        for(const auto& e : link_edges)
+        {
+          Singular_edge se;
+          const int c = index.cell_with_edge(m, e.first, e.second);
+          if(c < 0 || on_surface(m, index, e.first, e.second) || classify_edge(m, e.first, e.second, c, se)) continue;
+          split_edge(m, e.first, e.second, &index);
+        }
+        lifted = try_lift();
+      }
+      if(!lifted) continue;
+      ++done;
+      for(int c : index.cells_of(x))
+        for(int v : m.cells[c]) touched.insert(v);
+    }
+    lifts += done;
+    if(done == 0) break;
+  }
+  return lifts;
 }
 
 namespace internal {
@@ -572,6 +694,14 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
         const std::size_t z = remove_zigzags(m);
         info.zigzag_removals += long(z);
         changed += z;
+      }
+      if(o.lift_lines)
+      {
+        const std::size_t cells = m.number_of_cells();
+        const std::size_t l = lift_singular_lines(m);
+        info.line_lifts += long(l);
+        info.cells_added += long(m.number_of_cells() - cells); // rings refined for a lift
+        changed += l;
       }
       if(o.split_compounds)
       {
