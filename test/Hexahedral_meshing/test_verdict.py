@@ -179,8 +179,15 @@ def main():
     # the pipeline's own hex meshes: VTK must see no inverted hex, and the same minimum
     if len(sys.argv) > 2:
         hexmesh = os.path.abspath(sys.argv[2])
-        for model, args in (("shape:box-with-hole", []), ("shape:cylinder", ["--hex-size", "0.05"])):
-            prefix = "verdict_pipeline_" + model.split(":")[1]
+        # the last two at sizes fine enough for their curvature: there they must meet the
+        # quality goals of the issue (no inverted hex, SJ min >= 0.3 and mean >= 0.95 by VTK,
+        # Hausdorff distance <= 2e-3 of the diagonal); at hex size 0.05 the torus has 5 hexes
+        # around its tube and a chord error of 1.4e-2
+        runs = (("shape:box-with-hole", [], False), ("shape:cylinder", ["--hex-size", "0.05"], False),
+                ("shape:cylinder", ["--hex-size", "0.035"], True),
+                ("shape:torus", ["--hex-size", "0.018", "--tet-size", "0.015"], True))
+        for k, (model, args, goals) in enumerate(runs):
+            prefix = "verdict_pipeline_%d_%s" % (k, model.split(":")[1])
             out = subprocess.run([hexmesh, model, "-o", prefix, "--quiet"] + args, capture_output=True, text=True)
             if out.returncode != 0:
                 print("%s: hexmesh failed (%d): %s" % (model, out.returncode, out.stderr))
@@ -198,8 +205,16 @@ def main():
             elif abs(min(ref) - rep["quality"]["sj_min"]) > 1e-9:
                 print("%s: SJ min %.17g, VTK %.17g" % (model, rep["quality"]["sj_min"], min(ref)))
                 failures += 1
-            print("%-20s %5d hexes  VTK SJ min %.4f  (report %.4f)"
-                  % (model, len(ref), min(ref) if ref else float("nan"), rep["quality"]["sj_min"]))
+            if goals and ref:
+                mean = sum(ref) / len(ref)
+                if min(ref) < 0.3 or mean < 0.95 or rep["quality"]["hausdorff_rel"] > 2e-3:
+                    print("%s %s: misses the goals: VTK SJ min %.4f mean %.4f, Hausdorff %.2e"
+                          % (model, " ".join(args), min(ref), mean, rep["quality"]["hausdorff_rel"]))
+                    failures += 1
+            print("%-20s %-34s %5d hexes  VTK SJ min %.4f mean %.4f (report %.4f)  Hausdorff %.2e"
+                  % (model, " ".join(args), len(ref), min(ref) if ref else float("nan"),
+                     sum(ref) / len(ref) if ref else float("nan"), rep["quality"]["sj_min"],
+                     rep["quality"]["hausdorff_rel"]))
     print("verdict comparison: %d failures" % failures)
     return 1 if failures else 0
 
