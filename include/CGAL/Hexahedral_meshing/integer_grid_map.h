@@ -36,7 +36,9 @@ struct Map_options
   /// constrain boundary facets to integer planes (false leaves the boundary free, e.g. to
   /// study the map of a field that is not boundary-aligned)
   bool boundary_constraints = true;
-  /// rounds of local stiffening against flipped cells after the rounding
+  /// rounds of local stiffening against flipped cells after the rounding, at most: it stops
+  /// after two rounds in a row that do not lower the best count (it repairs a few flipped
+  /// cells, e.g. the sphere's 15 -> 0; with hundreds each round flips more than it repairs)
   int stiffening_rounds = 5;
   /// also round with separation guards, and keep that rounding if it flips fewer cells
   /// (then: makes fewer degenerate): where a cell's extent along one coordinate depends on
@@ -122,6 +124,10 @@ struct Map_info
   double energy_continuous = 0, energy = 0;
   /// the parameter-space volume sum_t |det J_t| vol_t (about the number of hexes)
   double parameter_volume = 0;
+  /// nonzeros of the reduced system's lower triangle
+  long system_nonzeros = 0;
+  /// `seconds_factor` includes `seconds_assembly` (building the reduced system)
+  double seconds_assembly = 0;
   double seconds_cut = 0, seconds_elimination = 0, seconds_factor = 0, seconds_rounding = 0,
          seconds_stiffening = 0, seconds_untangling = 0, seconds = 0;
   std::string solver;

@@ -718,6 +718,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd rhs;
   assemble(weights, nothing_fixed, identity_map, nfree, K, rhs);
+  info.seconds_assembly = timer.time();
+  info.system_nonzeros = long(K.nonZeros());
   Sparse_cholesky chol;
   if(!chol.factorize(K))
     throw Error(MAP_FAILED, "integer-grid map: the reduced system is not positive definite (" +
@@ -967,6 +969,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     Sparse_cholesky chol2;
     std::vector<double> best_y = y;
     long best_flipped = info.flipped_cells;
+    int rounds_without_gain = 0;
     for(int round = 0; round < options.stiffening_rounds && best_flipped > 0; ++round)
     {
       ++info.stiffening_rounds;
@@ -992,7 +995,10 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       {
         best_flipped = fl;
         best_y = yy;
+        rounds_without_gain = 0;
       }
+      else if(++rounds_without_gain == 2)
+        break; // measured: once two rounds in a row do no better, later ones never did
     }
     y = best_y;
     info.energy = evaluate(y, par);

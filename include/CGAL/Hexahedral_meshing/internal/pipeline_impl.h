@@ -249,6 +249,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_energy", mi.energy);
       rep.details.emplace_back("map_parameter_volume", mi.parameter_volume);
       rep.details.emplace_back("map_factor_seconds", mi.seconds_factor);
+      rep.details.emplace_back("map_assembly_seconds", mi.seconds_assembly);
+      rep.details.emplace_back("map_system_nonzeros", double(mi.system_nonzeros));
+      rep.details.emplace_back("map_elimination_seconds", mi.seconds_elimination);
       rep.details.emplace_back("map_rounding_seconds", mi.seconds_rounding);
       if(mi.flipped_cells > 0)
         throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
