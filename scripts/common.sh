@@ -5,8 +5,11 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${BUILD_DIR:-$ROOT/build}
+# libopenblas0-serial: CHOLMOD's supernodal factorisation runs its dense blocks through the
+# BLAS that Debian's alternatives select; with the reference BLAS it is several times slower
+# (measured: fandisk 302k map factor). The serial build keeps runs deterministic.
 PACKAGES=(build-essential cmake ccache libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libsuitesparse-dev libtbb-dev python3 python3-vtk9)
+          libsuitesparse-dev libopenblas0-serial libtbb-dev python3 python3-vtk9)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

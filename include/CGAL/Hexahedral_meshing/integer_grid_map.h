@@ -129,7 +129,7 @@ struct Map_info
   /// `seconds_factor` includes `seconds_assembly` (building the reduced system)
   double seconds_assembly = 0;
   double seconds_cut = 0, seconds_elimination = 0, seconds_factor = 0, seconds_rounding = 0,
-         seconds_stiffening = 0, seconds_untangling = 0, seconds = 0;
+         seconds_stiffening = 0, seconds_integer_search = 0, seconds_untangling = 0, seconds = 0;
   std::string solver;
 };
 

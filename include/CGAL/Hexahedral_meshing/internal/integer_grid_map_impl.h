@@ -688,10 +688,34 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   };
 
   // evaluates the map's energy and corner parameters from full reduced values y
+  // every copy coordinate in the reduced variables, flattened once: the map is evaluated
+  // for every candidate (stiffening, integer search, untangling), and a copy coordinate is
+  // shared by all the corners of its copy
+  std::vector<int> xstart(std::size_t(3) * ncopies + 1, 0);
+  std::vector<Term> xterms;
+  std::vector<double> xconstant(std::size_t(3) * ncopies, 0.);
+  for(int v = 0; v < 3 * ncopies; ++v)
+  {
+    if(!elim.eliminated(v))
+      xterms.push_back({free_index[v], 1.});
+    else
+    {
+      for(const Term& t : elim.expression(v).terms) xterms.push_back({free_index[t.var], t.c});
+      xconstant[v] = elim.expression(v).constant;
+    }
+    xstart[v + 1] = int(xterms.size());
+  }
+  // evaluates the map's energy and corner parameters from full reduced values y (the sums
+  // in the order of corner_expression(): the same values to the last bit)
+  std::vector<double> xvalue(std::size_t(3) * ncopies);
   auto evaluate = [&](const std::vector<double>& y, std::vector<std::array<Eigen::Vector3d, 4> >& par) {
     par.resize(nc);
-    std::vector<Term> ex;
-    double ec;
+    for(int v = 0; v < 3 * ncopies; ++v)
+    {
+      double x = xconstant[v];
+      for(int k = xstart[v]; k < xstart[v + 1]; ++k) x += xterms[k].c * y[xterms[k].var];
+      xvalue[v] = x;
+    }
     double energy = 0;
     for(int c = 0; c < nc; ++c)
     {
@@ -699,9 +723,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       for(int l = 0; l < 4; ++l)
         for(int d = 0; d < 3; ++d)
         {
-          corner_expression(c, l, d, ex, ec);
-          double x = ec;
-          for(const Term& t : ex) x += t.c * y[t.var];
+          const double x = xvalue[xvar(c, l, d)];
           X(d, l) = x;
           par[c][l][d] = x;
         }
@@ -1004,6 +1026,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     info.energy = evaluate(y, par);
     count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
   }
+  info.seconds_stiffening = timer.time();
+  timer.reset();
   // ---- 8b. greedy rounding fixes each integer for good; where cells are still flipped,
   // a neighbouring integer vector may not flip them: one step per variable, kept if it
   // lowers the count (each try is two solves with the factorisation already made)
@@ -1042,7 +1066,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
     }
   }
-  info.seconds_stiffening = timer.time();
+  info.seconds_integer_search = timer.time();
   timer.reset();
 
   // ---- 8c. untangling: the quadratic energy does not resist inversion; with the integers

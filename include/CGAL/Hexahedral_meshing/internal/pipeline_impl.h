@@ -253,6 +253,8 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_system_nonzeros", double(mi.system_nonzeros));
       rep.details.emplace_back("map_elimination_seconds", mi.seconds_elimination);
       rep.details.emplace_back("map_rounding_seconds", mi.seconds_rounding);
+      rep.details.emplace_back("map_stiffening_seconds", mi.seconds_stiffening);
+      rep.details.emplace_back("map_integer_search_seconds", mi.seconds_integer_search);
       if(mi.flipped_cells > 0)
         throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
                                   " cells are flipped in parameter space after rounding, stiffening and untangling "
