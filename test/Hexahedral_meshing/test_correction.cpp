@@ -373,6 +373,7 @@ static void test_models()
     {
       HM_CHECK_EQ(int(e.code()), int(HM::CORRECTION_FAILED));
       HM_CHECK(std::string(e.what()).find("compound edges") != std::string::npos);
+      HM_CHECK(std::string(e.what()).find("on the surface):") != std::string::npos); // how many are surface edges
       std::cout << "elk: " << e.what() << std::endl;
     }
     HM_CHECK(all_cells_positive(m));

@@ -357,15 +357,16 @@ namespace internal {
 inline std::string compound_edge_list(const Singularity_graph& g)
 {
   std::ostringstream s;
-  std::size_t n = 0;
+  std::size_t n = 0, surface = 0;
   for(const Singular_edge& e : g.edges)
     if(e.compound)
     {
       if(n < 8) s << " (" << e.vertices[0] << ", " << e.vertices[1] << ")";
       ++n;
+      surface += e.surface;
     }
   if(n > 8) s << " ...";
-  return std::to_string(n) + " compound edges:" + s.str();
+  return std::to_string(n) + " compound edges (" + std::to_string(surface) + " on the surface):" + s.str();
 }
 
 // the inadmissible surface edges (compound or fold) among the three edges of boundary facet (c, i)
@@ -720,7 +721,7 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
       const Singularity_counts c = g.counts();
       if(o.split_compounds && c.compound > 0)
         throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
-                    " are left (compound loops, or nodes where no split applies)");
+                    " are left (compound loops, nodes where no split applies, or surface edges no relabelling fixes)");
     }
     if(pass == 0) info.matched_angle_after_correction = max_matched_angle(m);
     seconds_fix += timer.time();
