@@ -198,14 +198,52 @@ CGAL_HM_INLINE void apply_facet_transformation(Tetrahedral_mesh& m, int c, int i
   m.set_matching(c, i, Octahedral_group::product(Q, m.matchings[c][i]));
 }
 
-CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m)
+namespace internal {
+
+// The singularity graph of the mesh as it is now, if `valid`: every fix step computes the
+// graph before its first pass and ends with a pass that changed nothing, so the next step
+// can start from that graph instead of computing it again (a graph costs ~0.2 s at 100k tets)
+struct Graph_cache
 {
-  using namespace internal;
+  Singularity_graph graph;
+  bool valid = false;
+};
+
+inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Graph_cache* cache)
+{
+  if(cache && cache->valid)
+  {
+    cache->valid = false;
+    return std::move(cache->graph);
+  }
+  return compute_singularity_graph(m);
+}
+
+inline void keep_graph(Graph_cache* cache, Singularity_graph&& g)
+{
+  if(!cache) return;
+  cache->graph = std::move(g);
+  cache->valid = true;
+}
+
+inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Graph_cache* cache);
+inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* cache);
+inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Graph_cache* cache);
+inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Graph_cache* cache);
+
+} // namespace internal
+
+CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m) { return internal::remove_zigzags_step(m, nullptr); }
+
+namespace internal {
+
+inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Graph_cache* cache)
+{
   std::size_t total = 0;
   for(int pass = 0; pass < 10000; ++pass)
   {
-    const Singularity_graph g = compute_singularity_graph(m);
-    if(g.zigzags.empty()) break;
+    Singularity_graph g = take_graph(m, cache);
+    if(g.zigzags.empty()) { keep_graph(cache, std::move(g)); break; }
     std::size_t applied = 0;
     for(const Zigzag& z : g.zigzags)
     {
@@ -227,10 +265,12 @@ CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m)
       ++applied;
     }
     total += applied;
-    if(applied == 0) break;
+    if(applied == 0) { keep_graph(cache, std::move(g)); break; } // nothing changed: g is current
   }
   return total;
 }
+
+} // namespace internal
 
 namespace internal {
 
@@ -249,15 +289,19 @@ inline bool on_surface(const Tetrahedral_mesh& m, const Vertex_cell_index& index
 
 } // namespace internal
 
-CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m)
+CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m) { return internal::lift_singular_lines_step(m, nullptr); }
+
+namespace internal {
+
+inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* cache)
 {
-  using namespace internal;
   std::size_t lifts = 0;
   std::set<int> refined; // rings refined once already
   // each lift takes one boundary vertex off the singular edges and adds none: bounded
   for(int pass = 0; pass < 100000; ++pass)
   {
-    const Singularity_graph g = compute_singularity_graph(m);
+    const std::size_t cells_at_start = m.cells.size();
+    Singularity_graph g = take_graph(m, cache);
     const std::vector<char> boundary = boundary_vertex_flags(m);
     std::vector<char> keep(m.number_of_vertices(), 0); // feature and singular boundary vertices
     for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
@@ -347,10 +391,16 @@ CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m)
         for(int v : m.cells[c]) touched.insert(v);
     }
     lifts += done;
-    if(done == 0) break;
+    if(done == 0)
+    {
+      if(m.cells.size() == cells_at_start) keep_graph(cache, std::move(g)); // unchanged (no ring refined)
+      break;
+    }
   }
   return lifts;
 }
+
+} // namespace internal
 
 namespace internal {
 
@@ -387,11 +437,17 @@ inline int bad_surface_edges_of_facet(const Tetrahedral_mesh& m, int c, int i)
 
 CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& m)
 {
-  using namespace internal;
+  return internal::relabel_boundary_facets_step(m, nullptr);
+}
+
+namespace internal {
+
+inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Graph_cache* cache)
+{
   std::size_t changes = 0;
   for(int pass = 0; pass < 1000; ++pass)
   {
-    const Singularity_graph g = compute_singularity_graph(m);
+    Singularity_graph g = take_graph(m, cache);
     std::size_t done = 0;
     for(const Singular_edge& e : g.edges)
     {
@@ -433,23 +489,32 @@ CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& m)
       if(improved) ++done;
     }
     changes += done;
-    if(done == 0) break;
+    if(done == 0) { keep_graph(cache, std::move(g)); break; }
   }
   return changes;
 }
 
+} // namespace internal
+
 CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& m, long* cells_added)
 {
-  using namespace internal;
+  return internal::split_compound_edges_step(m, cells_added, nullptr);
+}
+
+namespace internal {
+
+inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Graph_cache* cache)
+{
   const std::size_t cells_before = m.cells.size();
   std::size_t splits = 0;
   for(int pass = 0; pass < 100000; ++pass)
   {
-    const Singularity_graph g = compute_singularity_graph(m);
+    Singularity_graph g = take_graph(m, cache);
+    const std::size_t cells_at_pass = m.cells.size();
     std::vector<int> compound;
     for(std::size_t e = 0; e < g.edges.size(); ++e)
       if(g.edges[e].compound) compound.push_back(int(e));
-    if(compound.empty()) break;
+    if(compound.empty()) { keep_graph(cache, std::move(g)); break; }
     std::map<int, std::vector<int> > incident;
     for(std::size_t e = 0; e < g.edges.size(); ++e)
       for(int v : g.edges[e].vertices) incident[v].push_back(int(e));
@@ -493,16 +558,22 @@ CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& m, long* cells
     if(done > 0)
     {
       // every split turns one compound edge admissible: the count must go down
+      Singularity_graph after = compute_singularity_graph(m);
       std::size_t left = 0;
-      for(const Singular_edge& e2 : compute_singularity_graph(m).edges) left += e2.compound;
+      for(const Singular_edge& e2 : after.edges) left += e2.compound;
       CGAL_assertion(left < compound.size());
       if(left >= compound.size()) done = 0;
+      keep_graph(cache, std::move(after)); // the next pass starts from it
     }
+    else if(m.cells.size() == cells_at_pass)
+      keep_graph(cache, std::move(g)); // no split and no ring refined: nothing changed
     if(done == 0) break; // what is left cannot be split here
   }
   if(cells_added) *cells_added = long(m.cells.size() - cells_before);
   return splits;
 }
+
+} // namespace internal
 
 CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& m)
 {
@@ -687,19 +758,20 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
     // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
     // boundary facet may fix: alternate until nothing changes
     timer.reset();
+    internal::Graph_cache cache; // the frames are as the last re-smoothing left them
     for(int round = 0; round < 50; ++round)
     {
       std::size_t changed = 0;
       if(o.remove_zigzags)
       {
-        const std::size_t z = remove_zigzags(m);
+        const std::size_t z = internal::remove_zigzags_step(m, &cache);
         info.zigzag_removals += long(z);
         changed += z;
       }
       if(o.lift_lines)
       {
         const std::size_t cells = m.number_of_cells();
-        const std::size_t l = lift_singular_lines(m);
+        const std::size_t l = internal::lift_singular_lines_step(m, &cache);
         info.line_lifts += long(l);
         info.cells_added += long(m.number_of_cells() - cells); // rings refined for a lift
         changed += l;
@@ -707,17 +779,17 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
       if(o.split_compounds)
       {
         long added = 0;
-        const std::size_t k = split_compound_edges(m, &added);
+        const std::size_t k = internal::split_compound_edges_step(m, &added, &cache);
         info.compound_splits += long(k);
         info.cells_added += added;
-        const std::size_t l = relabel_boundary_facets(m);
+        const std::size_t l = internal::relabel_boundary_facets_step(m, &cache);
         info.surface_relabels += long(l);
         changed += k + l;
       }
       if(changed == 0) break;
     }
     {
-      const Singularity_graph g = compute_singularity_graph(m);
+      const Singularity_graph g = internal::take_graph(m, &cache);
       const Singularity_counts c = g.counts();
       if(o.split_compounds && c.compound > 0)
         throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
