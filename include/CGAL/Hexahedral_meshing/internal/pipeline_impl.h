@@ -300,11 +300,18 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.quality = Quality_summary{q.sj_min, q.sj_mean, q.edge_ratio_mean, q.dihedral_min_deg, q.dihedral_max_deg,
                                     q.hausdorff_rel, q.regular_vertex_fraction};
       const Hex_mesh_check chk = check_hex_mesh(r.hexes);
-      rep.valid = chk.valid && ei.failed_walks == 0;
+      // a collapsed hex is dropped: it leaves a cavity even if what is left passes the checks
+      rep.valid = chk.valid && ei.failed_walks == 0 && ei.collapsed_hexes == 0;
       if(!rep.valid)
-        throw Error(EXTRACTION_FAILED, "the hex mesh is not valid: " +
-                                         (chk.valid ? std::to_string(ei.failed_walks) + " hexes could not be built"
-                                                    : chk.summary()));
+      {
+        std::string why;
+        if(ei.failed_walks > 0) why += std::to_string(ei.failed_walks) + " hexes could not be built; ";
+        if(ei.collapsed_hexes > 0)
+          why += std::to_string(ei.collapsed_hexes) + " hexes collapsed in the extraction (two corners on one grid point) "
+                 "and were dropped, leaving a cavity; ";
+        why += chk.valid ? std::string("the rest passes the checks") : chk.summary();
+        throw Error(EXTRACTION_FAILED, "the hex mesh is not valid: " + why);
+      }
       finish_stage(STAGE_HEXES, timer.time(),
                    std::to_string(r.hexes.number_of_hexes()) + " hexes, " + std::to_string(r.hexes.number_of_vertices()) +
                      " vertices, scaled Jacobian min " + internal::fixed(q.sj_min, 3) + " mean " +
