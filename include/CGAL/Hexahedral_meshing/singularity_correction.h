@@ -129,10 +129,11 @@ CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& mesh, const Correction_opt
 CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// runs zigzag removal, compound split, surface relabelling and re-smoothing (as the
-/// options say) on a mesh with frames and matchings (`compute_matchings()`), and returns
-/// the corrected graph.  Throws `Error(CORRECTION_FAILED)`, naming the edges, if compound
-/// edges are left (a compound loop without end node cannot be split).
+/// runs zigzag removal, line lifting, compound split, surface relabelling and re-smoothing
+/// (as the options say) on a mesh with frames and matchings (`compute_matchings()`), and
+/// returns the corrected graph.  Throws `Error(CORRECTION_FAILED)`, naming the edges and
+/// how many are on the surface, if compound edges are left (a compound loop without end
+/// node cannot be split, nor a surface edge that no relabelling fixes).
 CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& mesh,
                                                        const Correction_options& options = Correction_options(),
                                                        Correction_info* info = nullptr);
