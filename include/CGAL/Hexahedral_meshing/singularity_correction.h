@@ -85,13 +85,14 @@ CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& mesh);
 /// between the line and that face would be flat in the map (`Map_info::pinned_cells`).
 /// The line is moved across the fan of x to a path p v_1 ... q through interior vertices
 /// that no singular edge touches (the fan sweep of the compound split, undone unless every
-/// edge at x ends up regular); if the ring has no such path, its link edges off the surface
-/// are split once at their midpoints and the sweep is tried again.  Only lines whose ends
-/// are all proper (smooth boundary vertices with an admissible angle defect) are lifted:
-/// a line that also ends at a feature vertex or at a vertex without defect stays on a
-/// boundary plane anyway, and lifting only joins more of it to that plane.  Surface
-/// singular edges off the features count as part of their line.  Returns the number of
-/// lifts.
+/// edge at x ends up regular).  Within `correct_singularities()`, a ring that has no such
+/// path has its link edges off the surface split at their midpoints, once per vertex for
+/// the whole correction, and the sweep is tried again; this function alone never refines.
+/// Only lines whose ends are all proper (smooth boundary vertices with an admissible angle
+/// defect) are lifted: a line that also ends at a feature vertex or at a vertex without
+/// defect stays on a boundary plane anyway, and lifting only joins more of it to that
+/// plane.  Surface singular edges off the features count as part of their line.  Returns
+/// the number of lifts.
 CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef

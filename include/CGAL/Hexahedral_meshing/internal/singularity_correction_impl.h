@@ -207,6 +207,10 @@ struct Graph_cache
 {
   Singularity_graph graph;
   bool valid = false;
+  // boundary vertices whose ring a lift has refined: never again in this correction (the
+  // fix steps can cycle, e.g. a relabelling that recreates the zigzags a removal removed,
+  // and refining the same ring every round would grow the mesh geometrically)
+  std::set<int> refined_rings;
 };
 
 inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Graph_cache* cache)
@@ -296,7 +300,9 @@ namespace internal {
 inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* cache)
 {
   std::size_t lifts = 0;
-  std::set<int> refined; // rings refined once already
+  // rings are refined only within correct_singularities(), which keeps the set of refined
+  // rings across its rounds; a caller of the bare step could otherwise refine the same ring
+  // at every call
   // each lift takes one boundary vertex off the singular edges and adds none: bounded
   for(int pass = 0; pass < 100000; ++pass)
   {
@@ -352,18 +358,21 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* ca
       auto allowed = [&](int v) {
         return v == p || v == q || std::size_t(v) >= boundary.size() || (!boundary[v] && !incident.count(v));
       };
+      bool no_path = false;
       auto try_lift = [&]() {
         for(int dir = 0; dir < 2; ++dir)
         {
           const std::vector<int> path = dir == 0 ? link_path(m, index, x, p, q, allowed)
                                                  : link_path(m, index, x, q, p, allowed);
-          if(path.size() < 2) return false;
+          if(path.size() < 2) { no_path = true; return false; }
           if(sweep_fan(m, index, x, path, true)) return true;
         }
         return false;
       };
       bool lifted = try_lift();
-      if(!lifted && refined.insert(x).second)
+      // refine only where the ring had no path at all (a path whose sweep failed on the
+      // types would fail through the new vertices too), and once per vertex
+      if(!lifted && no_path && cache && cache->refined_rings.insert(x).second)
       {
         // the ring of a boundary vertex has few interior vertices: split the edges of the
         // link (opposite x) that are neither on the surface nor singular; their midpoints
@@ -752,13 +761,14 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   // and re-smooth again, a few passes at most.
   const int passes = o.resmooth ? 3 : 1;
   double seconds_fix = 0, seconds_resmoothing = 0;
+  internal::Graph_cache cache;
   for(int pass = 0; pass < passes; ++pass)
   {
     // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
     // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
     // boundary facet may fix: alternate until nothing changes
     timer.reset();
-    internal::Graph_cache cache; // the frames are as the last re-smoothing left them
+    cache.valid = false; // the frames are as the last re-smoothing left them
     for(int round = 0; round < 50; ++round)
     {
       std::size_t changed = 0;
