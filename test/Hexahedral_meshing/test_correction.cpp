@@ -117,6 +117,22 @@ static bool all_cells_positive(const HM::Tetrahedral_mesh& m)
   return true;
 }
 
+// removes zigzag z of t by hand: the atomic operation with X^-1 (read counter-clockwise)
+// on its facet must make both of its edges regular.  Returns whether p -> x runs
+// counter-clockwise in the facet; X is the type of both edges before.
+static bool remove_zigzag_by_hand(HM::Tetrahedral_mesh& t, const HM::Zigzag& z, G::Element& X)
+{
+  const int p = z.path[0], x = z.path[1], q = z.path[2], c = z.cell;
+  X = HM::edge_type(t, p, x, c);
+  HM_CHECK(X != G::identity && X == HM::edge_type(t, x, q, c));
+  const std::array<int, 3> f = t.facet(c, z.facet);
+  const bool ccw = (f[0] == p && f[1] == x) || (f[1] == p && f[2] == x) || (f[2] == p && f[0] == x);
+  HM::apply_facet_transformation(t, c, z.facet, ccw ? G::inverse(X) : X);
+  HM_CHECK_EQ(int(HM::edge_type(t, p, x, c)), 0);
+  HM_CHECK_EQ(int(HM::edge_type(t, x, q, c)), 0);
+  return ccw;
+}
+
 // ------------------------------------------------------------ hand-built configurations
 static void test_zigzag_staircase()
 {
@@ -148,14 +164,10 @@ static void test_zigzag_staircase()
   {
     HM::Tetrahedral_mesh t = m;
     const HM::Zigzag& z = before.zigzags.front();
-    const int p = z.path[0], x = z.path[1], q = z.path[2], c = z.cell;
-    const G::Element X = HM::edge_type(t, p, x, c), Y = HM::edge_type(t, q, p, c);
-    HM_CHECK(X != G::identity && X == HM::edge_type(t, x, q, c));
-    const std::array<int, 3> f = t.facet(c, z.facet);
-    const bool ccw = (f[0] == p && f[1] == x) || (f[1] == p && f[2] == x) || (f[2] == p && f[0] == x);
-    HM::apply_facet_transformation(t, c, z.facet, ccw ? G::inverse(X) : X);
-    HM_CHECK_EQ(int(HM::edge_type(t, p, x, c)), 0);
-    HM_CHECK_EQ(int(HM::edge_type(t, x, q, c)), 0);
+    const int p = z.path[0], q = z.path[2], c = z.cell;
+    const G::Element Y = HM::edge_type(t, q, p, c);
+    G::Element X;
+    const bool ccw = remove_zigzag_by_hand(t, z, X);
     // read counter-clockwise, q -> p changes by the same element X^-1
     if(ccw) HM_CHECK_EQ(int(HM::edge_type(t, q, p, c)), int(G::product(G::inverse(X), Y)));
     else HM_CHECK_EQ(int(HM::edge_type(t, p, q, c)), int(G::product(X, G::inverse(Y))));
@@ -224,16 +236,10 @@ static void test_mixed_zigzag()
   {
     if(!z.mixed) continue;
     HM::Tetrahedral_mesh t = m;
-    const int p = z.path[0], x = z.path[1], q = z.path[2], c = z.cell;
-    HM_CHECK(t.neighbors[c][z.facet] >= 0);
+    HM_CHECK(t.neighbors[z.cell][z.facet] >= 0);
     HM_CHECK(before.edges[z.edges[0]].surface != before.edges[z.edges[1]].surface);
-    const G::Element X = HM::edge_type(t, p, x, c);
-    HM_CHECK(X != G::identity && X == HM::edge_type(t, x, q, c));
-    const std::array<int, 3> f = t.facet(c, z.facet);
-    const bool ccw = (f[0] == p && f[1] == x) || (f[1] == p && f[2] == x) || (f[2] == p && f[0] == x);
-    HM::apply_facet_transformation(t, c, z.facet, ccw ? G::inverse(X) : X);
-    HM_CHECK_EQ(int(HM::edge_type(t, p, x, c)), 0);
-    HM_CHECK_EQ(int(HM::edge_type(t, x, q, c)), 0);
+    G::Element X;
+    remove_zigzag_by_hand(t, z, X);
     long smooth_left = 0;
     for(const HM::Singular_edge& e : HM::compute_singularity_graph(t).edges)
       smooth_left += e.surface && !t.is_feature_edge(e.vertices[0], e.vertices[1]);
@@ -283,9 +289,16 @@ static void test_lift()
   HM_CHECK(touching(after).empty()); // no interior singular edge at a boundary vertex
   HM_CHECK_EQ(after.counts().compound, 0L);
   HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  // x, p and q span a facet (the triangle's), so the sweep is that facet alone: the loop
+  // becomes the block's perimeter, one edge shorter, and stays off the face x = 0
   long interior_after = 0;
-  for(const HM::Singular_edge& e : after.edges) interior_after += !e.surface;
-  HM_CHECK(interior_after >= interior_before - 1); // the loop is rerouted, not removed
+  for(const HM::Singular_edge& e : after.edges)
+    if(!e.surface)
+    {
+      ++interior_after;
+      for(int v : e.vertices) HM_CHECK(m.points[v].x() >= 1. && m.points[v].z() == 2.);
+    }
+  HM_CHECK_EQ(interior_after, interior_before - 1);
   HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
   HM_CHECK(all_cells_positive(m));
   std::cout << "lift: " << interior_before << " -> " << interior_after << " interior singular edges, +"

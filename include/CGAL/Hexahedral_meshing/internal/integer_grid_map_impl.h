@@ -590,39 +590,50 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   info.free_variables = nfree;
   info.integer_variables = long(int_free.size());
 
+  // every copy coordinate in the reduced variables, flattened once: the map is evaluated
+  // for every candidate (stiffening, integer search, untangling), and a copy coordinate is
+  // shared by all the corners of its copy
+  std::vector<int> xstart(std::size_t(3) * ncopies + 1, 0);
+  std::vector<Term> xterms;
+  std::vector<double> xconstant(std::size_t(3) * ncopies, 0.);
+  for(int v = 0; v < 3 * ncopies; ++v)
+  {
+    if(!elim.eliminated(v))
+      xterms.push_back({free_index[v], 1.});
+    else
+    {
+      for(const Term& t : elim.expression(v).terms) xterms.push_back({free_index[t.var], t.c});
+      xconstant[v] = elim.expression(v).constant;
+    }
+    xstart[v + 1] = int(xterms.size());
+  }
   // x of a corner coordinate in terms of the reduced variables
   auto corner_expression = [&](int c, int l, int d, std::vector<Term>& terms, double& constant) {
     const int v = xvar(c, l, d);
-    terms.clear();
-    constant = 0;
-    if(!elim.eliminated(v))
-      terms.push_back({free_index[v], 1.});
-    else
-    {
-      for(const Term& t : elim.expression(v).terms) terms.push_back({free_index[t.var], t.c});
-      constant = elim.expression(v).constant;
-    }
+    terms.assign(xterms.begin() + xstart[v], xterms.begin() + xstart[v + 1]);
+    constant = xconstant[v];
   };
   // cells that the constraints alone make flat: one coordinate with the same expression on
   // all four corners (a singular line pinned to a boundary plane, for instance); no
   // rounding, stiffening or untangling can give them volume
   {
-    std::vector<Term> ex;
-    double ec;
-    auto canonical = [&](int c, int l, int d) {
-      corner_expression(c, l, d, ex, ec);
-      std::sort(ex.begin(), ex.end(), [](const Term& a, const Term& b) { return a.var < b.var; });
-      std::vector<double> key(1, ec);
-      for(const Term& t : ex) { key.push_back(double(t.var)); key.push_back(t.c); }
-      return key;
+    auto same = [&](int v, int w) {
+      if(v == w) return true;
+      if(xconstant[v] != xconstant[w] || xstart[v + 1] - xstart[v] != xstart[w + 1] - xstart[w]) return false;
+      for(int k = 0; k < xstart[v + 1] - xstart[v]; ++k)
+      {
+        const Term &s1 = xterms[xstart[v] + k], &s2 = xterms[xstart[w] + k];
+        if(s1.var != s2.var || s1.c != s2.c) return false;
+      }
+      return true;
     };
     for(int c = 0; c < nc; ++c)
     {
       bool pinned = false;
       for(int d = 0; d < 3 && !pinned; ++d)
       {
-        const std::vector<double> k0 = canonical(c, 0, d);
-        pinned = canonical(c, 1, d) == k0 && canonical(c, 2, d) == k0 && canonical(c, 3, d) == k0;
+        const int v0 = xvar(c, 0, d);
+        pinned = same(v0, xvar(c, 1, d)) && same(v0, xvar(c, 2, d)) && same(v0, xvar(c, 3, d));
       }
       info.pinned_cells += pinned;
     }
@@ -687,26 +698,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     K.setFromTriplets(trip.begin(), trip.end());
   };
 
-  // evaluates the map's energy and corner parameters from full reduced values y
-  // every copy coordinate in the reduced variables, flattened once: the map is evaluated
-  // for every candidate (stiffening, integer search, untangling), and a copy coordinate is
-  // shared by all the corners of its copy
-  std::vector<int> xstart(std::size_t(3) * ncopies + 1, 0);
-  std::vector<Term> xterms;
-  std::vector<double> xconstant(std::size_t(3) * ncopies, 0.);
-  for(int v = 0; v < 3 * ncopies; ++v)
-  {
-    if(!elim.eliminated(v))
-      xterms.push_back({free_index[v], 1.});
-    else
-    {
-      for(const Term& t : elim.expression(v).terms) xterms.push_back({free_index[t.var], t.c});
-      xconstant[v] = elim.expression(v).constant;
-    }
-    xstart[v + 1] = int(xterms.size());
-  }
-  // evaluates the map's energy and corner parameters from full reduced values y (the sums
-  // in the order of corner_expression(): the same values to the last bit)
+  // evaluates the map's energy and corner parameters from full reduced values y, each
+  // copy coordinate once
   std::vector<double> xvalue(std::size_t(3) * ncopies);
   auto evaluate = [&](const std::vector<double>& y, std::vector<std::array<Eigen::Vector3d, 4> >& par) {
     par.resize(nc);
@@ -761,7 +754,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   std::vector<double> z(mi, 0);
   Eigen::LDLT<Eigen::MatrixXd> S0_ldlt;
   Eigen::VectorXd yI0(mi);
-  // the minimiser with the integers set to zi: y = y0 + K^-1 E lambda, S0 lambda = zi - y0_I
+  // the minimiser with the integers set to zi: y = y0 + K^-1 E lambda, S lambda = zi - y0_I
   auto solution_for = [&](const std::vector<double>& zi) {
     Eigen::VectorXd zz(mi);
     for(int i = 0; i < mi; ++i) zz[i] = zi[i] - yI0[i];
@@ -789,8 +782,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       for(int i = 0; i < mi; ++i)
         for(int k = 0; k < nb; ++k) S(i, b0 + k) = X(int_free[i], k);
     }
-    const Eigen::MatrixXd S0 = S;
-    S0_ldlt.compute(S0);
+    S0_ldlt.compute(S);
     Eigen::VectorXd v(mi);
     for(int i = 0; i < mi; ++i) yI0[i] = v[i] = y0[int_free[i]];
     // separation guards: where the extent of a cell along one coordinate depends on
@@ -846,11 +838,12 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         }
     }
     info.separation_guards = long(guards.size());
-    // greedy rounding on a copy of S; with `guarded`, a rounding that would break a
+    // greedy rounding on a copy of S; with `moved`, a rounding that would break a
     // separation guard whose other integers are rounded takes the nearest integer that
-    // keeps them (counted in `moved`)
-    auto greedy = [&](bool guarded, long& moved) {
-      Eigen::MatrixXd Sg = S0;
+    // keeps them (counted in *moved)
+    auto greedy = [&](long* moved) {
+      const bool guarded = moved != nullptr;
+      Eigen::MatrixXd Sg = S;
       Eigen::VectorXd vg = v;
       std::vector<double> zg(mi, 0);
       std::vector<char> rounded(mi, 0);
@@ -870,7 +863,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         }
         return false;
       };
-      moved = 0;
+      if(moved) *moved = 0;
       std::vector<int> remaining(mi);
       std::iota(remaining.begin(), remaining.end(), 0);
       while(!remaining.empty())
@@ -894,7 +887,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
           const double order[4] = {low_first ? lo : hi, low_first ? hi : lo, low_first ? lo - 1 : hi + 1,
                                    low_first ? hi + 1 : lo - 1};
           for(double cand : order)
-            if(cand != zg[u] && !violates(u, cand)) { zg[u] = cand; ++moved; break; }
+            if(cand != zg[u] && !violates(u, cand)) { zg[u] = cand; ++*moved; break; }
         }
         rounded[u] = 1;
         const double suu = Sg(u, u);
@@ -910,13 +903,11 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       }
       return zg;
     };
-    long moved = 0;
-    z = greedy(false, moved);
+    z = greedy(nullptr);
     info.rounding_steps = mi;
     if(!guards.empty())
     {
-      z_guarded = greedy(true, moved);
-      guard_moves = moved;
+      z_guarded = greedy(&guard_moves);
       if(z_guarded == z) z_guarded.clear();
     }
     y = solution_for(z);

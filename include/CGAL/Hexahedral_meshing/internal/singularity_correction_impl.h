@@ -200,10 +200,11 @@ CGAL_HM_INLINE void apply_facet_transformation(Tetrahedral_mesh& m, int c, int i
 
 namespace internal {
 
-// The singularity graph of the mesh as it is now, if `valid`: every fix step computes the
-// graph before its first pass and ends with a pass that changed nothing, so the next step
-// can start from that graph instead of computing it again (a graph costs ~0.2 s at 100k tets)
-struct Graph_cache
+// What the fix steps of one correction share.  The singularity graph of the mesh as it is
+// now, if `valid`: every fix step computes the graph before its first pass and ends with a
+// pass that changed nothing, so the next step can start from that graph instead of
+// computing it again (a graph costs ~0.2 s at 100k tets)
+struct Fix_state
 {
   Singularity_graph graph;
   bool valid = false;
@@ -213,7 +214,7 @@ struct Graph_cache
   std::set<int> refined_rings;
 };
 
-inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Graph_cache* cache)
+inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Fix_state* cache)
 {
   if(cache && cache->valid)
   {
@@ -223,17 +224,17 @@ inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Graph_cache* cach
   return compute_singularity_graph(m);
 }
 
-inline void keep_graph(Graph_cache* cache, Singularity_graph&& g)
+inline void keep_graph(Fix_state* cache, Singularity_graph&& g)
 {
   if(!cache) return;
   cache->graph = std::move(g);
   cache->valid = true;
 }
 
-inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Graph_cache* cache);
-inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* cache);
-inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Graph_cache* cache);
-inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Graph_cache* cache);
+inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Fix_state* cache);
+inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cache);
+inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Fix_state* cache);
+inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Fix_state* cache);
 
 } // namespace internal
 
@@ -241,7 +242,7 @@ CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& m) { return internal
 
 namespace internal {
 
-inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Graph_cache* cache)
+inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Fix_state* cache)
 {
   std::size_t total = 0;
   for(int pass = 0; pass < 10000; ++pass)
@@ -274,10 +275,6 @@ inline std::size_t remove_zigzags_step(Tetrahedral_mesh& m, Graph_cache* cache)
   return total;
 }
 
-} // namespace internal
-
-namespace internal {
-
 // true if a boundary facet contains the edge a-b
 inline bool on_surface(const Tetrahedral_mesh& m, const Vertex_cell_index& index, int a, int b)
 {
@@ -297,13 +294,13 @@ CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m) { return int
 
 namespace internal {
 
-inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* cache)
+inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cache)
 {
+  // each lift takes one boundary vertex off the singular edges and adds none: bounded.
+  // Rings are refined only with a state (within correct_singularities(), which keeps the
+  // refined rings across its rounds): the bare step called again and again would refine
+  // the same ring every time
   std::size_t lifts = 0;
-  // rings are refined only within correct_singularities(), which keeps the set of refined
-  // rings across its rounds; a caller of the bare step could otherwise refine the same ring
-  // at every call
-  // each lift takes one boundary vertex off the singular edges and adds none: bounded
   for(int pass = 0; pass < 100000; ++pass)
   {
     const std::size_t cells_at_start = m.cells.size();
@@ -409,10 +406,6 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Graph_cache* ca
   return lifts;
 }
 
-} // namespace internal
-
-namespace internal {
-
 inline std::string compound_edge_list(const Singularity_graph& g)
 {
   std::ostringstream s;
@@ -451,7 +444,7 @@ CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& m)
 
 namespace internal {
 
-inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Graph_cache* cache)
+inline std::size_t relabel_boundary_facets_step(Tetrahedral_mesh& m, Fix_state* cache)
 {
   std::size_t changes = 0;
   for(int pass = 0; pass < 1000; ++pass)
@@ -512,7 +505,7 @@ CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& m, long* cells
 
 namespace internal {
 
-inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Graph_cache* cache)
+inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_added, Fix_state* cache)
 {
   const std::size_t cells_before = m.cells.size();
   std::size_t splits = 0;
@@ -761,7 +754,7 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   // and re-smooth again, a few passes at most.
   const int passes = o.resmooth ? 3 : 1;
   double seconds_fix = 0, seconds_resmoothing = 0;
-  internal::Graph_cache cache;
+  internal::Fix_state cache;
   for(int pass = 0; pass < passes; ++pass)
   {
     // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
