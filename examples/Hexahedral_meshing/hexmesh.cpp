@@ -42,7 +42,7 @@ const char* usage =
   "                   --stop-after map or when the map fails)\n"
   "  --tet-size R     tet edge length relative to the bounding-box diagonal (default 0.03)\n"
   "  --hex-size R     hex edge length relative to the bounding-box diagonal (default 0.05)\n"
-  "  --feature-angle D  sharp-edge threshold in degrees (default 60)\n"
+  "  --feature-angle D  sharp-edge threshold in degrees (default 30)\n"
   "  --repair         repair a self-intersecting, open or non-manifold surface\n"
   "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
   "  --frames FILE    use this frame field (one line per cell: 3x3 matrix row by row,\n"

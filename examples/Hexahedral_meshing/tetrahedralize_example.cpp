@@ -19,7 +19,7 @@ int main(int argc, char** argv)
   {
     HM::Triangle_soup surface = HM::IO::read_surface(input);
     HM::Tetrahedral_mesh tets =
-      HM::tetrahedralize(surface, HM::parameters::tet_size(0.05).feature_angle(60.).random_seed(0u));
+      HM::tetrahedralize(surface, HM::parameters::tet_size(0.05).feature_angle(30.).random_seed(0u));
     const HM::Tetrahedral_mesh_check check = HM::check_tetrahedral_mesh(tets);
     std::cout << tets.number_of_cells() << " tets, " << tets.number_of_vertices() << " vertices, "
               << tets.feature_edges.size() << " feature edges; boundary Euler characteristic "

@@ -85,10 +85,11 @@ struct Prepared
 };
 
 static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
-                        const HM::Correction_options& co = HM::Correction_options())
+                        const HM::Correction_options& co = HM::Correction_options(),
+                        double feature_angle = HM::Tetrahedralization_options().feature_angle)
 {
   Prepared p;
-  p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size));
+  p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size).feature_angle(feature_angle));
   HM::refine_boundary_cells(p.mesh);
   HM::compute_frame_field(p.mesh);
   HM::compute_matchings(p.mesh);
@@ -481,8 +482,34 @@ static void test_lifted_lines_and_guards()
   HM_CHECK(pinned[1] < pinned[0]);
 }
 
+// The default feature angle (30) protects fandisk's creases of 120-150 degrees, whose
+// unprotected, jagged tet boundary made the frames switch regime along them and start singular
+// lines just under the surface: with the whole map (stiffening, untangling) the flipped cells
+// at the default size must be well under those at 60 degrees (measured 30 against 142).
+static void test_feature_angle()
+{
+  const HM::Triangle_soup fandisk = HM::IO::read_surface(data_dir + "/fandisk.off");
+  HM_CHECK_EQ(HM::Tetrahedralization_options().feature_angle, 30.);
+  long flipped[2] = {0, 0};
+  const double angle[2] = {30., 60.};
+  for(int k = 0; k < 2; ++k)
+  {
+    Prepared p = prepare(fandisk, 0.03, HM::Correction_options(), angle[k]);
+    HM::Map_options mo;
+    mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+    HM::Map_info mi;
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &mi);
+    flipped[k] = long(mi.flipped_cells);
+    std::cout << "fandisk 0.03, feature angle " << angle[k] << ": " << p.mesh.feature_edges.size()
+              << " feature edges, flipped " << mi.flipped_cells << ", pinned " << mi.pinned_cells << std::endl;
+    check_exact(p.mesh, p.graph, map, "fandisk feature angle");
+  }
+  HM_CHECK(2 * flipped[0] < flipped[1]);
+}
+
 int main()
 {
+  test_feature_angle();
   test_untangling();
   test_pinned_cells();
   test_lifted_lines_and_guards();

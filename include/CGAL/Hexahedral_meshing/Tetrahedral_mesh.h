@@ -196,7 +196,7 @@ struct Tetrahedral_mesh_preparation
 /// detects them on the boundary with `detect_boundary_features()` and `feature_angle_deg`.
 /// Throws `Error` with a one-line message on bad input.
 CGAL_HM_INLINE Tetrahedral_mesh_preparation
-prepare_tetrahedral_mesh(Tetrahedral_mesh& mesh, double feature_angle_deg = 60.);
+prepare_tetrahedral_mesh(Tetrahedral_mesh& mesh, double feature_angle_deg = 30.);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// marks as feature edges the boundary edges whose dihedral angle deviates from flat by

@@ -31,8 +31,12 @@ struct Tetrahedralization_options
   /// target tet edge length, relative to the bounding-box diagonal of the surface
   double tet_size = 0.03;
   /// sharp-feature threshold in degrees: an edge is sharp if its two triangle normals
-  /// differ by more than this (`Polyhedral_mesh_domain_with_features_3::detect_features()`)
-  double feature_angle = 60.;
+  /// differ by more than this (`Polyhedral_mesh_domain_with_features_3::detect_features()`).
+  /// 30 rather than CGAL's usual 60: a crease between 120 and 150 degrees that is left
+  /// unprotected gets a jagged tet boundary, and the frames of its cells then switch between
+  /// the two ways of turning across it (at 135 degrees both are 45 degrees off), which puts
+  /// singular lines just under the surface (fandisk: 4-20x more flipped map cells at 60)
+  double feature_angle = 30.;
   /// protect sharp features (edges and corners)
   bool detect_features = true;
   /// repair a surface that fails `check_surface()` instead of refusing it
@@ -166,7 +170,7 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface,
 ///   \cgalParamNBegin{tet_size} \cgalParamDescription{target edge length relative to the bounding-box diagonal}
 ///     \cgalParamType{double} \cgalParamDefault{0.03} \cgalParamNEnd
 ///   \cgalParamNBegin{feature_angle} \cgalParamDescription{sharp-edge threshold in degrees}
-///     \cgalParamType{double} \cgalParamDefault{60} \cgalParamNEnd
+///     \cgalParamType{double} \cgalParamDefault{30} \cgalParamNEnd
 ///   \cgalParamNBegin{detect_features} \cgalParamType{bool} \cgalParamDefault{true} \cgalParamNEnd
 ///   \cgalParamNBegin{repair_surface} \cgalParamType{bool} \cgalParamDefault{false} \cgalParamNEnd
 ///   \cgalParamNBegin{sliver_bound} \cgalParamType{double} \cgalParamDefault{10} \cgalParamNEnd

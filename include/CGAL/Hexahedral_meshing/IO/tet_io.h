@@ -28,7 +28,7 @@ CGAL_HM_INLINE bool is_volume_mesh_file(const std::string& filename);
 /// validity checked, boundary features detected with `feature_angle_deg`.  Warnings go to
 /// `warnings` if it is not null.  Throws `Error` with a one-line message naming the file.
 CGAL_HM_INLINE Tetrahedral_mesh read_tetrahedral_mesh(const std::string& filename,
-                                                      double feature_angle_deg = 60.,
+                                                      double feature_angle_deg = 30.,
                                                       std::vector<std::string>* warnings = nullptr);
 
 /// \ingroup PkgHexahedralMeshingIO
