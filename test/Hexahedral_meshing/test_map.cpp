@@ -5,6 +5,7 @@
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <iostream>
 #include <random>
+#include <set>
 
 namespace HM = CGAL::Hexahedral_meshing;
 typedef HM::Octahedral_group G;
@@ -86,7 +88,8 @@ struct Prepared
 
 static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
                         const HM::Correction_options& co = HM::Correction_options(),
-                        double feature_angle = HM::Tetrahedralization_options().feature_angle)
+                        double feature_angle = HM::Tetrahedralization_options().feature_angle,
+                        bool separate = true)
 {
   Prepared p;
   p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size).feature_angle(feature_angle));
@@ -94,6 +97,7 @@ static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
   HM::compute_frame_field(p.mesh);
   HM::compute_matchings(p.mesh);
   p.graph = HM::correct_singularities(p.mesh, co);
+  if(separate) HM::separate_singular_lines(p.mesh, p.graph); // as run_pipeline() does
   HM::straighten_singular_lines(p.mesh, p.graph);
   return p;
 }
@@ -507,8 +511,57 @@ static void test_feature_angle()
   HM_CHECK(2 * flipped[0] < flipped[1]);
 }
 
+// separate_singular_lines() on the sphere at its default size: the edges joining two line
+// vertices are split, the singular edges stay the same, every cell stays positive, and the
+// map has no flipped cell -- without the splits (rounding and stiffening) it has some.
+static void test_separation()
+{
+  const HM::Triangle_soup sphere = HM::IO::read_surface(data_dir + "/sphere.off");
+  const double tet = HM::Tetrahedralization_options().tet_size, hex = HM::Pipeline_options().hex_size;
+  Prepared p = prepare(sphere, tet, HM::Correction_options(), HM::Tetrahedralization_options().feature_angle, false);
+  HM::Map_options mo;
+  mo.hex_size = hex * p.mesh.bbox_diagonal();
+  mo.untangling_iterations = 0;
+  HM::Map_info plain;
+  HM::compute_integer_grid_map(p.mesh, p.graph, mo, &plain);
+  auto edge_sets = [](const HM::Singularity_graph& g) {
+    std::set<std::array<int, 3> > s;
+    for(const auto& e : g.edges)
+      s.insert({{(std::min)(e.vertices[0], e.vertices[1]), (std::max)(e.vertices[0], e.vertices[1]), e.surface ? 1 : 0}});
+    return s;
+  };
+  const auto before = edge_sets(p.graph);
+  const std::size_t vertices = p.mesh.number_of_vertices();
+  const std::size_t splits = HM::separate_singular_lines(p.mesh, p.graph);
+  HM_CHECK(splits > 0);
+  HM_CHECK_EQ(p.mesh.number_of_vertices(), vertices + splits);
+  HM_CHECK(edge_sets(p.graph) == before);
+  HM_CHECK(HM::check_tetrahedral_mesh(p.mesh).valid); // every cell positive (exact), manifold
+  std::vector<char> on_line(p.mesh.number_of_vertices(), 0);
+  for(const auto& e : p.graph.edges)
+    if(!e.surface) on_line[e.vertices[0]] = on_line[e.vertices[1]] = 1;
+  long joining = 0;
+  for(const auto& t : p.mesh.cells)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        if(on_line[t[i]] && on_line[t[j]] &&
+           !before.count({{(std::min)(t[i], t[j]), (std::max)(t[i], t[j]), 0}}) &&
+           !before.count({{(std::min)(t[i], t[j]), (std::max)(t[i], t[j]), 1}}))
+          ++joining;
+  HM_CHECK_EQ(joining, 0L);
+  HM::straighten_singular_lines(p.mesh, p.graph);
+  HM::Map_info separated;
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &separated);
+  std::cout << "sphere " << tet << " / hex " << hex << ": flipped " << plain.flipped_cells << " without separation, "
+            << separated.flipped_cells << " after " << splits << " splits" << std::endl;
+  HM_CHECK(plain.flipped_cells > 0);
+  HM_CHECK_EQ(separated.flipped_cells, 0L);
+  check_exact(p.mesh, p.graph, map, "sphere separated");
+}
+
 int main()
 {
+  test_separation();
   test_feature_angle();
   test_untangling();
   test_pinned_cells();

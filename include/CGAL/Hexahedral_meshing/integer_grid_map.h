@@ -58,6 +58,8 @@ struct Map_options
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
   int straighten_iterations = 20;
+  /// `run_pipeline()` applies `separate_singular_lines()` before the straightening
+  bool separate_lines = true;
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -157,6 +159,18 @@ Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Si
                                          o.stiffening_rounds);
   return compute_integer_grid_map(mesh, graph, o, info);
 }
+
+/// \ingroup PkgHexahedralMeshingRef
+/// splits, at its midpoint, every edge that is not singular but joins two vertices of
+/// interior singular edges (two lines, two branches at a node, or a shortcut of one line).
+/// Both ends have two transverse coordinates fixed to integers, so the map of such an edge
+/// is a straight segment between two grid lines that the linear map cannot bend; across the
+/// branches at a node it can fold the cells on it (the bundled sphere at its default size:
+/// one flipped cell that no rounding, stiffening or untangling removed; none after 24
+/// splits).  The midpoint is free.  Matchings and frames are kept (`split_edge()`), so the
+/// singular edges stay the same; `graph` is recomputed for the new vertices.  A split that
+/// would invert a cell is skipped.  Returns the number of splits.
+CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& mesh, Singularity_graph& graph);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// straightens the interior singular polylines before the map: a singular edge must map to

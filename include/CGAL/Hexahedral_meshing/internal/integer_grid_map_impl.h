@@ -8,6 +8,7 @@
 
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
 #include <CGAL/Hexahedral_meshing/internal/map_untangling.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
 #include <CGAL/Hexahedral_meshing/internal/sparse_cholesky.h>
@@ -1165,6 +1166,38 @@ inline double tet_shape(const Point_3& a, const Point_3& b, const Point_3& c, co
   return 6. * std::sqrt(2.) * v / (l2 * std::sqrt(l2));
 }
 } // namespace internal
+
+CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& m, Singularity_graph& graph)
+{
+  std::vector<char> on_line(m.number_of_vertices(), 0);
+  std::vector<std::array<int, 2> > singular;
+  for(const Singular_edge& e : graph.edges)
+  {
+    singular.push_back({{(std::min)(e.vertices[0], e.vertices[1]), (std::max)(e.vertices[0], e.vertices[1])}});
+    if(!e.surface) on_line[e.vertices[0]] = on_line[e.vertices[1]] = 1;
+  }
+  std::sort(singular.begin(), singular.end());
+  // the edges to split, as sorted vertex pairs: they stay edges while the others are split
+  // (a split only adds edges to its midpoint, which is on no line)
+  std::vector<std::array<int, 2> > todo;
+  for(const auto& t : m.cells)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        if(on_line[t[i]] && on_line[t[j]])
+        {
+          const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
+          if(!std::binary_search(singular.begin(), singular.end(), e)) todo.push_back(e);
+        }
+  std::sort(todo.begin(), todo.end());
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  if(todo.empty()) return 0;
+  Vertex_cell_index index(m);
+  std::size_t splits = 0;
+  for(const auto& e : todo)
+    if(split_edge(m, e[0], e[1], &index) >= 0) ++splits;
+  if(splits > 0) graph = compute_singularity_graph(m);
+  return splits;
+}
 
 CGAL_HM_INLINE std::size_t straighten_singular_lines(Tetrahedral_mesh& m, const Singularity_graph& graph, int iterations)
 {

@@ -223,6 +223,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     {
       Map_options mo = o.map;
       mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
+      if(mo.separate_lines)
+        rep.details.emplace_back("map_separation_splits",
+                                 double(separate_singular_lines(r.tets, r.singularities_after)));
       if(mo.straighten_iterations > 0)
         rep.details.emplace_back("map_straightening_moves",
                                  double(straighten_singular_lines(r.tets, r.singularities_after,
