@@ -165,6 +165,8 @@ int main()
 {
   check_curved("shape:torus", 0.03, 0);
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);
+  // the default tet size: one flipped map cell until separate_singular_lines()
+  check_curved(std::string(HM_DATA_DIR) + "/sphere.off", HM::Tetrahedralization_options().tet_size, 2);
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();
