@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -323,21 +324,33 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
   using namespace internal;
   CGAL_precondition(m.matchings.size() == m.cells.size() && m.normal_axes.size() == m.cells.size());
   Singularity_graph g;
-  // unique edges with the smallest incident cell
+  // unique edges (a < b) with the smallest incident cell, in (a, b) order: bucketed by a,
+  // then each short bucket sorted (one global sort of the 6n incidences was a third of the
+  // graph's time, and the correction builds the graph after every fix step)
   std::vector<std::array<int, 3> > all;
-  all.reserve(6 * m.cells.size());
-  static const int ce[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  for(std::size_t c = 0; c < m.cells.size(); ++c)
-    for(const auto& e : ce)
+  {
+    static const int ce[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    const std::size_t nv = m.points.size();
+    std::vector<std::size_t> start(nv + 1, 0);
+    for(const auto& t : m.cells)
+      for(const auto& e : ce) ++start[std::size_t((std::min)(t[e[0]], t[e[1]])) + 1];
+    for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::array<int, 2> > bucket(start[nv]); // (b, cell) per a
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for(std::size_t c = 0; c < m.cells.size(); ++c)
+      for(const auto& e : ce)
+      {
+        const int a = m.cells[c][e[0]], b = m.cells[c][e[1]];
+        bucket[fill[std::size_t((std::min)(a, b))]++] = {{(std::max)(a, b), int(c)}};
+      }
+    all.reserve(start[nv] / 4);
+    for(std::size_t v = 0; v < nv; ++v)
     {
-      int a = m.cells[c][e[0]], b = m.cells[c][e[1]];
-      all.push_back({{std::min(a, b), std::max(a, b), int(c)}});
+      std::sort(bucket.begin() + std::ptrdiff_t(start[v]), bucket.begin() + std::ptrdiff_t(start[v + 1]));
+      for(std::size_t k = start[v]; k < start[v + 1]; ++k)
+        if(k == start[v] || bucket[k][0] != bucket[k - 1][0]) all.push_back({{int(v), bucket[k][0], bucket[k][1]}});
     }
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end(), [](const std::array<int, 3>& x, const std::array<int, 3>& y) {
-              return x[0] == y[0] && x[1] == y[1];
-            }),
-            all.end());
+  }
   // the type of every edge, in parallel; singular ones kept in edge order
   std::vector<Singular_edge> found(all.size());
   std::vector<char> singular(all.size(), 0), is_boundary(all.size(), 0);
