@@ -559,8 +559,33 @@ static void test_separation()
   check_exact(p.mesh, p.graph, map, "sphere separated");
 }
 
+// The local stiffening repairs the sphere's rounding without a global refactorisation:
+// flipped cells after the rounding alone, none after the local rounds, no global round run.
+static void test_local_stiffening()
+{
+  Prepared p = prepare(HM::IO::read_surface(data_dir + "/sphere.off"), 0.04);
+  HM::Map_options mo;
+  mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+  mo.integer_search_passes = 0;
+  mo.untangling_iterations = 0;
+  mo.stiffening_rounds = 0;
+  HM::Map_info rounded, stiffened;
+  HM::compute_integer_grid_map(p.mesh, p.graph, mo, &rounded);
+  mo.stiffening_rounds = HM::Map_options().stiffening_rounds;
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &stiffened);
+  std::cout << "sphere 0.04: flipped " << rounded.flipped_cells << " after rounding, " << stiffened.flipped_cells
+            << " after " << stiffened.local_stiffening_rounds << " local and " << stiffened.stiffening_rounds
+            << " global stiffening rounds" << std::endl;
+  HM_CHECK(rounded.flipped_cells > 0);
+  HM_CHECK_EQ(stiffened.flipped_cells, 0L);
+  HM_CHECK(stiffened.local_stiffening_rounds > 0);
+  HM_CHECK_EQ(stiffened.stiffening_rounds, 0L);
+  check_exact(p.mesh, p.graph, map, "sphere stiffened");
+}
+
 int main()
 {
+  test_local_stiffening();
   test_separation();
   test_feature_angle();
   test_untangling();

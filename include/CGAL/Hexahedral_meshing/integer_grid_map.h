@@ -106,6 +106,9 @@ struct Map_info
   /// integer constraints that elimination could not keep integral (expected 0)
   long relaxed_integer_constraints = 0;
   long rounding_steps = 0, stiffening_rounds = 0;
+  /// rounds of the local stiffening (a few facet rings around the flipped cells re-solved),
+  /// which runs before the global rounds; those run only if cells are still flipped
+  long local_stiffening_rounds = 0;
   /// separation guards (`Map_options::separation_guards`), and the roundings they moved
   /// off the nearest integer if the guarded rounding was kept (0 if the plain one was better)
   long separation_guards = 0, guarded_roundings = 0;

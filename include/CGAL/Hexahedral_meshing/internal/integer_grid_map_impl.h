@@ -658,14 +658,16 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
 
   auto assemble = [&](const std::vector<double>& weights, const std::vector<double>& fixed,
                       const std::vector<int>& reduced, int nred, Eigen::SparseMatrix<double>& K,
-                      Eigen::VectorXd& rhs) {
+                      Eigen::VectorXd& rhs, const std::vector<int>* only_cells = nullptr) {
     std::vector<Eigen::Triplet<double> > trip;
-    trip.reserve(std::size_t(nc) * 3 * 10 * 2);
+    trip.reserve((only_cells ? only_cells->size() : std::size_t(nc)) * 3 * 10 * 2);
     rhs = Eigen::VectorXd::Zero(nred);
     std::vector<Term> ex[4];
     double ec[4];
-    for(int c = 0; c < nc; ++c)
+    const int ncells = only_cells ? int(only_cells->size()) : nc;
+    for(int ci = 0; ci < ncells; ++ci)
     {
+      const int c = only_cells ? (*only_cells)[ci] : ci;
       const double w = weights[c] * vols[c];
       const Eigen::Matrix4d L = w * grads[c] * grads[c].transpose();
       for(int d = 0; d < 3; ++d)
@@ -967,6 +969,114 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       info.flipped_cells = fl;
       info.degenerate_cells = dg;
       info.guarded_roundings = guard_moves;
+    }
+  }
+
+  // ---- 8a. local stiffening: the same, but re-solving only the variables of the cells
+  // within a few facet rings of the flipped ones (the others kept), which is a small
+  // system instead of a refactorisation of the whole one.  A variable shared by many cells
+  // (a patch's translation) stays fixed: freeing it would bring in its whole patch.
+  if(options.round && info.flipped_cells > 0 && options.stiffening_rounds > 0)
+  {
+    const int rings = 3;
+    const std::size_t shared_cap = 256;
+    std::vector<std::vector<int> > var_cells(nfree);
+    for(int c = 0; c < nc; ++c)
+      for(int l = 0; l < 4; ++l)
+        for(int d = 0; d < 3; ++d)
+        {
+          const int v = xvar(c, l, d);
+          for(int k = xstart[v]; k < xstart[v + 1]; ++k)
+          {
+            std::vector<int>& cells = var_cells[xterms[k].var];
+            if((cells.empty() || cells.back() != c) && cells.size() <= shared_cap) cells.push_back(c);
+          }
+        }
+    std::vector<double> base = y;
+    long best_flipped = info.flipped_cells;
+    int rounds_without_gain = 0;
+    std::vector<int> ring_of(nc, -1), reduced(nfree, -1), assembled;
+    std::vector<char> in_assembly(nc, 0);
+    for(int round = 0; round < options.stiffening_rounds && best_flipped > 0; ++round)
+    {
+      ++info.local_stiffening_rounds;
+      // the region: breadth-first from the flipped cells through facets
+      std::fill(ring_of.begin(), ring_of.end(), -1);
+      std::vector<int> region;
+      for(int c = 0; c < nc; ++c)
+        if(bad[c]) { ring_of[c] = 0; region.push_back(c); }
+      for(std::size_t k = 0; k < region.size(); ++k)
+      {
+        const int c = region[k];
+        if(ring_of[c] == rings) continue;
+        for(int nb : m.neighbors[c])
+          if(nb >= 0 && ring_of[nb] < 0) { ring_of[nb] = ring_of[c] + 1; region.push_back(nb); }
+      }
+      for(int c = 0; c < nc; ++c)
+        if(bad[c])
+        {
+          weights[c] *= 8;
+          for(int i = 0; i < 4; ++i)
+            if(m.neighbors[c][i] >= 0) weights[m.neighbors[c][i]] *= 2;
+        }
+      std::vector<double> fixed = base;
+      std::fill(reduced.begin(), reduced.end(), -1);
+      int nred = 0;
+      for(int c : region)
+        for(int l = 0; l < 4; ++l)
+          for(int d = 0; d < 3; ++d)
+          {
+            const int v = xvar(c, l, d);
+            for(int k = xstart[v]; k < xstart[v + 1]; ++k)
+            {
+              const int x = xterms[k].var;
+              if(reduced[x] >= 0 || is_integer[free_vars[x]] || var_cells[x].size() > shared_cap) continue;
+              reduced[x] = nred++;
+              fixed[x] = std::numeric_limits<double>::quiet_NaN();
+            }
+          }
+      if(nred == 0) break;
+      // every cell that has one of the region's variables
+      assembled.clear();
+      for(int x = 0; x < nfree; ++x)
+        if(reduced[x] >= 0)
+          for(int c : var_cells[x])
+            if(!in_assembly[c]) { in_assembly[c] = 1; assembled.push_back(c); }
+      for(int c : assembled) in_assembly[c] = 0;
+      std::sort(assembled.begin(), assembled.end());
+      Eigen::SparseMatrix<double> K2;
+      Eigen::VectorXd r2;
+      assemble(weights, fixed, reduced, nred, K2, r2, &assembled);
+      Sparse_cholesky local;
+      if(!local.factorize(K2)) break;
+      const Eigen::VectorXd yc = local.solve(r2);
+      std::vector<double> yy = base;
+      for(int k = 0; k < nfree; ++k)
+        if(reduced[k] >= 0) yy[k] = yc[reduced[k]];
+      std::vector<std::array<Eigen::Vector3d, 4> > p2;
+      long fl, dg;
+      const double e = assess(yy, p2, fl, dg, &bad);
+      if(fl < best_flipped)
+      {
+        best_flipped = fl;
+        base = yy;
+        y = yy;
+        par.swap(p2);
+        info.energy = e;
+        info.flipped_cells = fl;
+        info.degenerate_cells = dg;
+        rounds_without_gain = 0;
+      }
+      else if(++rounds_without_gain == 2)
+        break;
+    }
+    if(info.flipped_cells > 0)
+    {
+      // the global rounds below start from the plain weights and the best cells' marks
+      std::fill(weights.begin(), weights.end(), 1.);
+      std::vector<std::array<Eigen::Vector3d, 4> > p2;
+      long fl, dg;
+      assess(y, p2, fl, dg, &bad);
     }
   }
 

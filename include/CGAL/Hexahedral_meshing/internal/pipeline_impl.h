@@ -244,6 +244,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_separation_guards", double(mi.separation_guards));
       rep.details.emplace_back("map_guarded_roundings", double(mi.guarded_roundings));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
+      rep.details.emplace_back("map_local_stiffening_rounds", double(mi.local_stiffening_rounds));
       rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
       rep.details.emplace_back("map_untangling_iterations", double(mi.untangling_iterations));
       rep.details.emplace_back("map_untangled_cells", double(mi.untangled_cells));
