@@ -747,21 +747,32 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   Correction_info& info = info_ptr ? *info_ptr : local;
   CGAL::Real_timer timer;
   timer.start();
-  info.before = compute_singularity_graph(m).counts();
+  internal::Fix_state cache;
+  // the graph before is also the first fix step's (one graph of the whole mesh fewer)
+  cache.graph = compute_singularity_graph(m);
+  cache.valid = true;
+  info.before = cache.graph.counts();
   info.matched_angle_before = max_matched_angle(m);
   // Re-smoothing keeps the interior matchings, but a cell with several boundary facets may
   // turn a different axis toward its normal, which changes a surface edge's type: fix
   // and re-smooth again, a few passes at most.
   const int passes = o.resmooth ? 3 : 1;
   double seconds_fix = 0, seconds_resmoothing = 0;
-  internal::Fix_state cache;
+  Singularity_graph last; // the graph after the last re-smoothing
+  bool last_valid = false;
   for(int pass = 0; pass < passes; ++pass)
   {
     // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
     // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
     // boundary facet may fix: alternate until nothing changes
     timer.reset();
-    cache.valid = false; // the frames are as the last re-smoothing left them
+    if(pass > 0)
+    {
+      // the frames are as the last re-smoothing left them, and so is its graph
+      cache.graph = std::move(last);
+      cache.valid = last_valid;
+      last_valid = false;
+    }
     for(int round = 0; round < 50; ++round)
     {
       std::size_t changed = 0;
@@ -792,25 +803,31 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
       if(changed == 0) break;
     }
     {
-      const Singularity_graph g = internal::take_graph(m, &cache);
+      Singularity_graph g = internal::take_graph(m, &cache);
       const Singularity_counts c = g.counts();
       if(o.split_compounds && c.compound > 0)
         throw Error(CORRECTION_FAILED, "correction failed: " + internal::compound_edge_list(g) +
                     " are left (compound loops, nodes where no split applies, or surface edges no relabelling fixes)");
+      internal::keep_graph(&cache, std::move(g));
     }
     if(pass == 0) info.matched_angle_after_correction = max_matched_angle(m);
     seconds_fix += timer.time();
     timer.reset();
     if(o.resmooth) resmooth_frames(m, o);
     seconds_resmoothing += timer.time();
-    const Singularity_counts c = compute_singularity_graph(m).counts();
+    // re-smoothing moves the frames (surface edge types may change); without it nothing
+    // changed since the fix steps
+    last = o.resmooth ? compute_singularity_graph(m) : internal::take_graph(m, &cache);
+    last_valid = true;
+    const Singularity_counts c = last.counts();
     if(!(o.split_compounds && c.compound > 0) && !(o.remove_zigzags && c.zigzag_inner + c.zigzag_surface > 0)) break;
     ++info.passes;
   }
   info.matched_angle_after_resmoothing = max_matched_angle(m);
   info.seconds_fix = seconds_fix;
   info.seconds_resmoothing = seconds_resmoothing;
-  Singularity_graph g = compute_singularity_graph(m);
+  // the graph of the mesh as the last pass left it
+  Singularity_graph g = last_valid ? std::move(last) : compute_singularity_graph(m);
   info.after = g.counts();
   if(o.split_compounds && info.after.compound > 0)
     throw Error(CORRECTION_FAILED, "correction failed: after re-smoothing " + internal::compound_edge_list(g) +
