@@ -302,20 +302,22 @@ def main():
              "runs its whole pipeline on the tet mesh (`hexmesh MODEL.tets.mesh`, hex size 0.05 of the "
              "diagonal).  Time is the wall-clock time of the process (reading and writing included).  "
              "Quality by the package's `hexquality` and, in the Verdict columns, by VTK's `vtkMeshQuality` "
-             "(scaled Jacobian, minimum over the corners per hex).  Singular edges: interior hex edges not in "
+             "(scaled Jacobian, minimum over the corners per hex).  Dihedral: angles between the two faces "
+             "at every hex edge; edge ratio: longest over shortest edge per hex.  Singular edges: interior hex edges not in "
              "exactly 4 hexes.\n")
     L.append("| model | tets | tool | hexes | time (s) | peak MiB | SJ min | SJ mean | % SJ < 0.3 | Verdict SJ min / mean "
-             "| regular vertices | singular edges | result |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+             "| dihedral min / max (deg) | edge ratio mean | regular vertices | singular edges | result |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         q = r.get("q")
         if q:
-            L.append("| %s | %d | %s | %d | %.2f | %.0f | %s | %s | %.1f | %s / %s | %.3f | %d | %s |" % (
+            L.append("| %s | %d | %s | %d | %.2f | %.0f | %s | %s | %.1f | %s / %s | %.1f / %.1f | %.2f | %.3f | %d | %s |" % (
                 r["model"], r["tets"], r["tool"], r["hexes"], r["seconds"], r["mib"], fmt(q["sj_min"]),
                 fmt(q["sj_mean"]), 100 * q["sj_below_0_3"], fmt(r["vmin"]), fmt(r["vmean"]),
+                q["dihedral_min_deg"], q["dihedral_max_deg"], q["edge_ratio_mean"],
                 q["regular_vertex_fraction"], q["singular_interior_edges"], r["note"] or "valid"))
         else:
-            L.append("| %s | %d | %s | - | %s | %s | - | - | - | - | - | - | no hex mesh (%s) |" % (
+            L.append("| %s | %d | %s | - | %s | %s | - | - | - | - | - | - | - | - | no hex mesh (%s) |" % (
                 r["model"], r["tets"], r["tool"], fmt(r.get("seconds"), 2), fmt(r.get("mib"), 0), r["note"]))
     L.append("")
     ours_ok = [r for r in rows if r["tool"] == "Hexahedral_meshing" and r.get("q")]
