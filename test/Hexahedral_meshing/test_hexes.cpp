@@ -142,10 +142,11 @@ static void test_cylinder()
 // a valence-3 loop in its field without diffusion) and the sphere.  Both gave thousands of
 // flipped map cells before the field's diffusion steps; now a valid mesh whose hex count
 // is the parameter volume
-static void check_curved(const std::string& input, double tet_size, long euler)
+static void check_curved(const std::string& input, double tet_size, long euler, double hex_size = HM::Pipeline_options().hex_size)
 {
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = tet_size;
+  o.hex_size = hex_size;
   const HM::Pipeline_result r = HM::run_pipeline(input, o);
   hm_test::report(r.code == HM::SUCCESS, "valid hex mesh", __FILE__, __LINE__,
                   input + ": " + (r.report.errors.empty() ? std::string() : r.report.errors.front()));
@@ -167,6 +168,9 @@ int main()
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);
   // the default tet size: one flipped map cell until separate_singular_lines()
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", HM::Tetrahedralization_options().tet_size, 2);
+  // 128k tets, 10727 hexes: the extraction's walks used to go round a singular line there
+  // and collapse two hexes (a cavity, 8 inverted neighbours); they follow the segment now
+  check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.015, 2, 0.02);
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();

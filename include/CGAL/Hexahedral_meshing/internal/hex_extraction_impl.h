@@ -92,6 +92,27 @@ inline Grid_key canonical_key(const Tetrahedral_mesh& m, const Integer_grid_map&
   return best;
 }
 
+// does the line from `from` to `to` (parameter space, cell c's chart) pass through facet i
+// of c (closed triangle)?  Exact: the three orientations of the line with the facet's edges
+// agree in sign (zeros allowed: through an edge or a vertex)
+inline bool segment_crosses_facet(const Integer_grid_map& map, int c, int i, const Twice& from, const Twice& to)
+{
+  const auto& U = map.parameters[c];
+  Point_3 q[3];
+  int k = 0;
+  for(int l = 0; l < 4; ++l)
+    if(l != i) q[k++] = Point_3(U[l][0], U[l][1], U[l][2]);
+  const Point_3 p = twice_to_point(from), t = twice_to_point(to);
+  bool pos = false, neg = false;
+  for(int e = 0; e < 3; ++e)
+  {
+    const CGAL::Orientation o = CGAL::orientation(p, t, q[e], q[(e + 1) % 3]);
+    if(o == CGAL::POSITIVE) pos = true;
+    if(o == CGAL::NEGATIVE) neg = true;
+  }
+  return !(pos && neg);
+}
+
 // object-space position of the parameter point p of cell c
 inline Point_3 object_position(const Tetrahedral_mesh& m, const Integer_grid_map& map, int c, const Twice& p,
                                const std::array<CGAL::Orientation, 4>& signs)
@@ -199,6 +220,7 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
     for(int k = 0; k < 8 && ok; ++k)
     {
       Twice t = {{centre[0] + offset[k][0], centre[1] + offset[k][1], centre[2] + offset[k][2]}};
+      Twice from = centre; // the segment's start, in the current cell's chart
       int c = c0, previous = -1;
       bool found = false;
       for(int step = 0; step < 4096; ++step)
@@ -211,21 +233,29 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
           while(i < 4 && (m.neighbors[c][(i + step) % 4] < 0 || m.neighbors[c][(i + step) % 4] == previous)) ++i;
           if(i == 4) break;
           const int f = (i + step) % 4;
+          from = apply_transition(map, c, f, from);
           t = apply_transition(map, c, f, t);
           previous = c;
           c = m.neighbors[c][f];
           continue;
         }
         const std::array<CGAL::Orientation, 4> s = barycentric_signs(map, c, twice_to_point(t));
+        // follow the segment from the centre to the corner: leave through the facet it
+        // crosses.  A walk that only heads for the corner's coordinates may go round a
+        // singular line and reach, in the chart beyond the line's cut, another grid point
+        // with the same coordinates (the sphere at hex 0.02 / tet 0.015 collapsed two
+        // hexes so).  The segment cannot meet a singular edge before its end (its points
+        // have at most one integer coordinate until then), so crossing an edge or a vertex
+        // of the mesh on the way is harmless and taken by the lowest facet.
         int f = -1;
-        for(int j = 0; j < 4 && f < 0; ++j)
-        {
-          const int i = (j + step) % 4; // rotate the first choice: no endless cycle
-          if(s[i] == CGAL::NEGATIVE && m.neighbors[c][i] != previous) f = i;
-        }
+        for(int i = 0; i < 4 && f < 0; ++i)
+          if(s[i] == CGAL::NEGATIVE && segment_crosses_facet(map, c, i, from, t)) f = i;
         if(f < 0)
-          for(int i = 0; i < 4 && f < 0; ++i)
-            if(s[i] == CGAL::NEGATIVE) f = i;
+          for(int j = 0; j < 4 && f < 0; ++j)
+          {
+            const int i = (j + step) % 4; // rotate the first choice: no endless cycle
+            if(s[i] == CGAL::NEGATIVE && m.neighbors[c][i] != previous) f = i;
+          }
         if(f < 0)
         {
           const auto it = vertex_of.find(canonical_key(m, map, c, t, s));
@@ -237,6 +267,7 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
           break;
         }
         if(m.neighbors[c][f] < 0) break; // the corner is outside the mesh
+        from = apply_transition(map, c, f, from);
         t = apply_transition(map, c, f, t);
         previous = c;
         c = m.neighbors[c][f];
