@@ -260,9 +260,19 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_stiffening_seconds", mi.seconds_stiffening);
       rep.details.emplace_back("map_integer_search_seconds", mi.seconds_integer_search);
       if(mi.flipped_cells > 0)
+      {
+        // the hint depends on the cause: cells the constraints alone make flat come from
+        // singular lines lying on a boundary plane, which other sizes rarely cure
+        const std::string hint =
+          mi.pinned_cells > 0
+            ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints: singular lines that run "
+                                                "along the surface, e.g. from a crease whose angle crosses 135 degrees; "
+                                                "hexmesh writes the map to PREFIX.map.vtk, scripts/flipped_clusters.py locates them"
+            : "try a smaller --hex-size or a finer --tet-size";
         throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
-                                  " cells are flipped in parameter space after rounding, stiffening and untangling "
-                                  "(try a smaller --hex-size or a finer --tet-size)");
+                                  " cells are flipped in parameter space after rounding, stiffening and untangling (" +
+                                  hint + ")");
+      }
       finish_stage(STAGE_MAP, timer.time(),
                    std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
                      " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +
