@@ -184,6 +184,12 @@ def main():
             est = rep["details"]["estimated_memory_mb"]
             print("%s: peak %.0f MiB, estimated %.0f MiB" % (model, peak, est))
             check(rep["map"] is not None and peak <= memory_scale * est + memory_extra, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
+            if rep["map"] is not None and rep["map"]["flipped_cells"] > 0:
+                # a failed map's hint follows the cause: pinned cells, or sizes to try
+                pinned = rep["details"]["map_pinned_cells"]
+                check(code == 3 and ("pinned flat" in rep["errors"][0]) == (pinned > 0) and
+                      ("try a smaller" in rep["errors"][0]) == (pinned == 0),
+                      "%s: failed map's error fits its %d pinned cells: %s" % (model, pinned, rep["errors"][0]))
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")
