@@ -36,9 +36,10 @@ struct Map_options
   /// constrain boundary facets to integer planes (false leaves the boundary free, e.g. to
   /// study the map of a field that is not boundary-aligned)
   bool boundary_constraints = true;
-  /// rounds of local stiffening against flipped cells after the rounding, at most: it stops
-  /// after two rounds in a row that do not lower the best count (it repairs a few flipped
-  /// cells, e.g. the sphere's 15 -> 0; with hundreds each round flips more than it repairs)
+  /// stiffening rounds against flipped cells after the rounding, at most, in each of its two
+  /// passes (local around the flipped cells, then global if cells are still flipped); a pass
+  /// stops after two rounds in a row that do not lower the best count (it repairs a few
+  /// flipped cells, e.g. the sphere's 15 -> 0; with hundreds each round flips more than it repairs)
   int stiffening_rounds = 5;
   /// also round with separation guards, and keep that rounding if it flips fewer cells
   /// (then: makes fewer degenerate): where a cell's extent along one coordinate depends on

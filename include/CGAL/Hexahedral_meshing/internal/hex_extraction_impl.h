@@ -246,7 +246,9 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
         // with the same coordinates (the sphere at hex 0.02 / tet 0.015 collapsed two
         // hexes so).  The segment cannot meet a singular edge before its end (its points
         // have at most one integer coordinate until then), so crossing an edge or a vertex
-        // of the mesh on the way is harmless and taken by the lowest facet.
+        // of the mesh on the way is harmless and taken by the lowest facet.  The visibility
+        // rule below is only a fallback (a segment that left through a degenerate cell may
+        // no longer pass through the cell it is in).
         int f = -1;
         for(int i = 0; i < 4 && f < 0; ++i)
           if(s[i] == CGAL::NEGATIVE && segment_crosses_facet(map, c, i, from, t)) f = i;

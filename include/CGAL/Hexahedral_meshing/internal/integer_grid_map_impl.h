@@ -972,14 +972,20 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     }
   }
 
-  // ---- 8a. local stiffening: the same, but re-solving only the variables of the cells
-  // within a few facet rings of the flipped ones (the others kept), which is a small
-  // system instead of a refactorisation of the whole one.  A variable shared by many cells
-  // (a patch's translation) stays fixed: freeing it would bring in its whole patch.
+  // ---- 8. stiffening (Bommes et al. 2009): raise the weight of flipped cells and their
+  // neighbours and re-solve the continuous variables with the integers kept, at most
+  // `stiffening_rounds` rounds per pass, stopping after two in a row without gain (measured:
+  // later ones never did better).  The first pass is local: only the variables of the
+  // cells within three facet rings of the flipped ones are re-solved, the others kept -- a
+  // small system instead of a refactorisation of the whole one; a variable that many cells
+  // share (a patch's translation) stays fixed, freeing it would bring in its whole patch.
+  // The global pass (every continuous variable, one symbolic analysis for all its rounds)
+  // runs only if cells are still flipped after it.
   if(options.round && info.flipped_cells > 0 && options.stiffening_rounds > 0)
   {
     const int rings = 3;
     const std::size_t shared_cap = 256;
+    // the cells of every variable, up to shared_cap + 1 of them
     std::vector<std::vector<int> > var_cells(nfree);
     for(int c = 0; c < nc; ++c)
       for(int l = 0; l < 4; ++l)
@@ -992,141 +998,93 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
             if((cells.empty() || cells.back() != c) && cells.size() <= shared_cap) cells.push_back(c);
           }
         }
-    std::vector<double> base = y;
-    long best_flipped = info.flipped_cells;
-    int rounds_without_gain = 0;
-    std::vector<int> ring_of(nc, -1), reduced(nfree, -1), assembled;
+    std::vector<int> reduced(nfree), ring_of(nc), assembled;
     std::vector<char> in_assembly(nc, 0);
-    for(int round = 0; round < options.stiffening_rounds && best_flipped > 0; ++round)
+    Sparse_cholesky global_chol;
+    for(int pass = 0; pass < 2 && info.flipped_cells > 0; ++pass)
     {
-      ++info.local_stiffening_rounds;
-      // the region: breadth-first from the flipped cells through facets
-      std::fill(ring_of.begin(), ring_of.end(), -1);
-      std::vector<int> region;
-      for(int c = 0; c < nc; ++c)
-        if(bad[c]) { ring_of[c] = 0; region.push_back(c); }
-      for(std::size_t k = 0; k < region.size(); ++k)
-      {
-        const int c = region[k];
-        if(ring_of[c] == rings) continue;
-        for(int nb : m.neighbors[c])
-          if(nb >= 0 && ring_of[nb] < 0) { ring_of[nb] = ring_of[c] + 1; region.push_back(nb); }
-      }
-      for(int c = 0; c < nc; ++c)
-        if(bad[c])
-        {
-          weights[c] *= 8;
-          for(int i = 0; i < 4; ++i)
-            if(m.neighbors[c][i] >= 0) weights[m.neighbors[c][i]] *= 2;
-        }
-      std::vector<double> fixed = base;
-      std::fill(reduced.begin(), reduced.end(), -1);
-      int nred = 0;
-      for(int c : region)
-        for(int l = 0; l < 4; ++l)
-          for(int d = 0; d < 3; ++d)
-          {
-            const int v = xvar(c, l, d);
-            for(int k = xstart[v]; k < xstart[v + 1]; ++k)
-            {
-              const int x = xterms[k].var;
-              if(reduced[x] >= 0 || is_integer[free_vars[x]] || var_cells[x].size() > shared_cap) continue;
-              reduced[x] = nred++;
-              fixed[x] = std::numeric_limits<double>::quiet_NaN();
-            }
-          }
-      if(nred == 0) break;
-      // every cell that has one of the region's variables
-      assembled.clear();
-      for(int x = 0; x < nfree; ++x)
-        if(reduced[x] >= 0)
-          for(int c : var_cells[x])
-            if(!in_assembly[c]) { in_assembly[c] = 1; assembled.push_back(c); }
-      for(int c : assembled) in_assembly[c] = 0;
-      std::sort(assembled.begin(), assembled.end());
-      Eigen::SparseMatrix<double> K2;
-      Eigen::VectorXd r2;
-      assemble(weights, fixed, reduced, nred, K2, r2, &assembled);
-      Sparse_cholesky local;
-      if(!local.factorize(K2)) break;
-      const Eigen::VectorXd yc = local.solve(r2);
-      std::vector<double> yy = base;
-      for(int k = 0; k < nfree; ++k)
-        if(reduced[k] >= 0) yy[k] = yc[reduced[k]];
-      std::vector<std::array<Eigen::Vector3d, 4> > p2;
-      long fl, dg;
-      const double e = assess(yy, p2, fl, dg, &bad);
-      if(fl < best_flipped)
-      {
-        best_flipped = fl;
-        base = yy;
-        y = yy;
-        par.swap(p2);
-        info.energy = e;
-        info.flipped_cells = fl;
-        info.degenerate_cells = dg;
-        rounds_without_gain = 0;
-      }
-      else if(++rounds_without_gain == 2)
-        break;
-    }
-    if(info.flipped_cells > 0)
-    {
-      // the global rounds below start from the plain weights and the best cells' marks
+      const bool local = pass == 0;
+      // each pass starts from the plain weights and the flipped cells of the best map
       std::fill(weights.begin(), weights.end(), 1.);
-      std::vector<std::array<Eigen::Vector3d, 4> > p2;
       long fl, dg;
-      assess(y, p2, fl, dg, &bad);
-    }
-  }
-
-  // ---- 8. stiffening (Bommes et al. 2009): raise the weight of flipped cells and
-  // their neighbours and re-solve the continuous variables with the integers kept
-  if(options.round && info.flipped_cells > 0 && options.stiffening_rounds > 0)
-  {
-    std::vector<double> fixed(nfree, std::numeric_limits<double>::quiet_NaN());
-    std::vector<int> reduced(nfree, -1);
-    int nred = 0;
-    for(int k = 0; k < nfree; ++k)
-      if(is_integer[free_vars[k]]) fixed[k] = y[k];
-      else reduced[k] = nred++;
-    Sparse_cholesky chol2;
-    std::vector<double> best_y = y;
-    long best_flipped = info.flipped_cells;
-    int rounds_without_gain = 0;
-    for(int round = 0; round < options.stiffening_rounds && best_flipped > 0; ++round)
-    {
-      ++info.stiffening_rounds;
-      for(int c = 0; c < nc; ++c)
-        if(bad[c])
-        {
-          weights[c] *= 8;
-          for(int i = 0; i < 4; ++i)
-            if(m.neighbors[c][i] >= 0) weights[m.neighbors[c][i]] *= 2;
-        }
-      Eigen::SparseMatrix<double> K2;
-      Eigen::VectorXd r2;
-      assemble(weights, fixed, reduced, nred, K2, r2);
-      if(!chol2.factorize(K2)) break;
-      const Eigen::VectorXd yc = chol2.solve(r2);
-      std::vector<double> yy = y;
-      for(int k = 0; k < nfree; ++k)
-        if(reduced[k] >= 0) yy[k] = yc[reduced[k]];
-      std::vector<std::array<Eigen::Vector3d, 4> > p2;
-      long fl, dg;
-      assess(yy, p2, fl, dg, &bad);
-      if(fl < best_flipped)
+      count_orientation(par, fl, dg, &bad);
+      int rounds_without_gain = 0;
+      for(int round = 0; round < options.stiffening_rounds && info.flipped_cells > 0; ++round)
       {
-        best_flipped = fl;
-        best_y = yy;
-        rounds_without_gain = 0;
+        ++(local ? info.local_stiffening_rounds : info.stiffening_rounds);
+        for(int c = 0; c < nc; ++c)
+          if(bad[c])
+          {
+            weights[c] *= 8;
+            for(int i = 0; i < 4; ++i)
+              if(m.neighbors[c][i] >= 0) weights[m.neighbors[c][i]] *= 2;
+          }
+        // the variables solved for (reduced index) and the values of the others
+        std::vector<double> fixed = y;
+        std::fill(reduced.begin(), reduced.end(), -1);
+        int nred = 0;
+        if(local)
+        {
+          // the region: breadth-first from the flipped cells through facets
+          std::fill(ring_of.begin(), ring_of.end(), -1);
+          std::vector<int> region;
+          for(int c = 0; c < nc; ++c)
+            if(bad[c]) { ring_of[c] = 0; region.push_back(c); }
+          for(std::size_t k = 0; k < region.size(); ++k)
+            if(ring_of[region[k]] < rings)
+              for(int nb : m.neighbors[region[k]])
+                if(nb >= 0 && ring_of[nb] < 0) { ring_of[nb] = ring_of[region[k]] + 1; region.push_back(nb); }
+          for(int c : region)
+            for(int l = 0; l < 4; ++l)
+              for(int d = 0; d < 3; ++d)
+              {
+                const int v = xvar(c, l, d);
+                for(int k = xstart[v]; k < xstart[v + 1]; ++k)
+                {
+                  const int x = xterms[k].var;
+                  if(reduced[x] < 0 && !is_integer[free_vars[x]] && var_cells[x].size() <= shared_cap) reduced[x] = nred++;
+                }
+              }
+          // every cell that has one of those variables is assembled
+          assembled.clear();
+          for(int x = 0; x < nfree; ++x)
+            if(reduced[x] >= 0)
+              for(int c : var_cells[x])
+                if(!in_assembly[c]) { in_assembly[c] = 1; assembled.push_back(c); }
+          for(int c : assembled) in_assembly[c] = 0;
+          std::sort(assembled.begin(), assembled.end());
+        }
+        else
+          for(int k = 0; k < nfree; ++k)
+            if(!is_integer[free_vars[k]]) reduced[k] = nred++;
+        if(nred == 0) break;
+        for(int k = 0; k < nfree; ++k)
+          if(reduced[k] >= 0) fixed[k] = std::numeric_limits<double>::quiet_NaN();
+        Eigen::SparseMatrix<double> K2;
+        Eigen::VectorXd r2;
+        assemble(weights, fixed, reduced, nred, K2, r2, local ? &assembled : nullptr);
+        Sparse_cholesky local_chol; // a new pattern every local round
+        Sparse_cholesky& chol2 = local ? local_chol : global_chol;
+        if(!chol2.factorize(K2)) break;
+        const Eigen::VectorXd yc = chol2.solve(r2);
+        std::vector<double> yy = y;
+        for(int k = 0; k < nfree; ++k)
+          if(reduced[k] >= 0) yy[k] = yc[reduced[k]];
+        std::vector<std::array<Eigen::Vector3d, 4> > p2;
+        const double e = assess(yy, p2, fl, dg, &bad);
+        if(fl < info.flipped_cells)
+        {
+          y.swap(yy);
+          par.swap(p2);
+          info.energy = e;
+          info.flipped_cells = fl;
+          info.degenerate_cells = dg;
+          rounds_without_gain = 0;
+        }
+        else if(++rounds_without_gain == 2)
+          break;
       }
-      else if(++rounds_without_gain == 2)
-        break; // measured: once two rounds in a row do no better, later ones never did
     }
-    y = best_y;
-    info.energy = evaluate(y, par);
-    count_orientation(par, info.flipped_cells, info.degenerate_cells, nullptr);
   }
   info.seconds_stiffening = timer.time();
   timer.reset();

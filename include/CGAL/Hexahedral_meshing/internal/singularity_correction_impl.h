@@ -758,21 +758,14 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   // and re-smooth again, a few passes at most.
   const int passes = o.resmooth ? 3 : 1;
   double seconds_fix = 0, seconds_resmoothing = 0;
-  Singularity_graph last; // the graph after the last re-smoothing
-  bool last_valid = false;
+  Singularity_graph last; // the graph as the last pass left it
   for(int pass = 0; pass < passes; ++pass)
   {
     // a zigzag removal can create a compound edge (q-p gets X^-1 Y), a split can leave a
     // zigzag; what the splits cannot reach on the surface, a new ghost transition of a
     // boundary facet may fix: alternate until nothing changes
     timer.reset();
-    if(pass > 0)
-    {
-      // the frames are as the last re-smoothing left them, and so is its graph
-      cache.graph = std::move(last);
-      cache.valid = last_valid;
-      last_valid = false;
-    }
+    if(pass > 0) internal::keep_graph(&cache, std::move(last)); // the last re-smoothing's graph
     for(int round = 0; round < 50; ++round)
     {
       std::size_t changed = 0;
@@ -818,7 +811,6 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
     // re-smoothing moves the frames (surface edge types may change); without it nothing
     // changed since the fix steps
     last = o.resmooth ? compute_singularity_graph(m) : internal::take_graph(m, &cache);
-    last_valid = true;
     const Singularity_counts c = last.counts();
     if(!(o.split_compounds && c.compound > 0) && !(o.remove_zigzags && c.zigzag_inner + c.zigzag_surface > 0)) break;
     ++info.passes;
@@ -826,8 +818,7 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
   info.matched_angle_after_resmoothing = max_matched_angle(m);
   info.seconds_fix = seconds_fix;
   info.seconds_resmoothing = seconds_resmoothing;
-  // the graph of the mesh as the last pass left it
-  Singularity_graph g = last_valid ? std::move(last) : compute_singularity_graph(m);
+  Singularity_graph g = std::move(last);
   info.after = g.counts();
   if(o.split_compounds && info.after.compound > 0)
     throw Error(CORRECTION_FAILED, "correction failed: after re-smoothing " + internal::compound_edge_list(g) +
