@@ -2,6 +2,7 @@
 // one table row per run: model, tets, seconds per stage, peak memory.
 //
 //   benchmark_pipeline [--data DIR] [--stop-after STAGE] [--sizes a,b,c] [--models m1,m2,...]
+//                      [--resmoothing gauss-newton|gauss-seidel]
 //
 // Each run is a child process, so that its peak resident memory (getrusage of the child)
 // belongs to that run alone.  Stages that do not exist yet end the run; the table shows
@@ -45,7 +46,8 @@ struct Run
 };
 
 // runs one configuration in a child process, which sends back its JSON report
-Run run_one(const std::string& input, const std::string& model, double size, bool repair, HM::Stage stop)
+Run run_one(const std::string& input, const std::string& model, double size, bool repair, HM::Stage stop,
+            HM::Resmoothing_method resmoothing)
 {
   Run r;
   r.model = model;
@@ -60,6 +62,7 @@ Run run_one(const std::string& input, const std::string& model, double size, boo
     o.tetrahedralization.tet_size = size;
     o.tetrahedralization.repair_surface = repair;
     o.stop_after = stop;
+    o.correction.resmoothing_method = resmoothing;
     const std::string msg = HM::run_pipeline(input, o).report.to_json();
     std::size_t off = 0;
     while(off < msg.size())
@@ -121,6 +124,7 @@ int main(int argc, char** argv)
   std::vector<std::string> models = {"fandisk", "sphere", "elk", "shape:torus"};
   std::vector<double> sizes = {0.03, 0.015, 0.01};
   HM::Stage stop = HM::STAGE_TETS;
+  HM::Resmoothing_method resmoothing = HM::Correction_options().resmoothing_method;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -139,9 +143,15 @@ int main(int argc, char** argv)
         if(std::string(v) == HM::stage_name(HM::Stage(k))) stop = HM::Stage(k);
       ++i;
     }
+    else if(a == "--resmoothing" && v && (std::string(v) == "gauss-newton" || std::string(v) == "gauss-seidel"))
+    {
+      resmoothing = std::string(v) == "gauss-newton" ? HM::RESMOOTHING_GAUSS_NEWTON : HM::RESMOOTHING_GAUSS_SEIDEL;
+      ++i;
+    }
     else
     {
-      std::cerr << "usage: benchmark_pipeline [--data DIR] [--models a,b] [--sizes 0.03,0.015] [--stop-after STAGE]\n";
+      std::cerr << "usage: benchmark_pipeline [--data DIR] [--models a,b] [--sizes 0.03,0.015] [--stop-after STAGE]"
+                   " [--resmoothing gauss-newton|gauss-seidel]\n";
       return 2;
     }
   }
@@ -150,7 +160,7 @@ int main(int argc, char** argv)
   std::printf(" %8s", "peak_MB");
   if(stop >= HM::STAGE_FIELD) std::printf(" %9s %8s %8s", "energy", "misal_av", "misal_mx");
   if(stop >= HM::STAGE_SINGULARITIES) std::printf(" %8s %6s %6s %6s %6s", "match_mx", "sing", "Comp", "Zz-in", "Zz-surf");
-  if(stop >= HM::STAGE_CORRECTION) std::printf(" %7s %9s", "fix_s", "resmoo_s");
+  if(stop >= HM::STAGE_CORRECTION) std::printf(" %7s %9s %7s %7s %9s", "fix_s", "resmoo_s", "ang_fix", "ang_rs", "E_rs");
   if(stop >= HM::STAGE_MAP)
     std::printf(" %8s %8s %6s %8s %8s %8s", "igm_s", "unknowns", "ints", "factor_s", "round_s", "flipped");
   if(stop >= HM::STAGE_HEXES) std::printf(" %7s %7s %7s %8s", "hexes", "sj_min", "sj_mean", "hausd_e3");
@@ -160,7 +170,7 @@ int main(int argc, char** argv)
     {
       const bool analytic = m.compare(0, 6, "shape:") == 0;
       const std::string input = analytic ? m : data + "/" + m + ".off";
-      const Run r = run_one(input, analytic ? m.substr(6) : m, size, m == "elk", stop);
+      const Run r = run_one(input, analytic ? m.substr(6) : m, size, m == "elk", stop, resmoothing);
       const std::string& j = r.report;
       std::printf("%-14s %7.3f %9.0f", r.model.c_str(), r.size, json_number(j, "tets"));
       for(int k = 0; k <= int(stop); ++k) std::printf(" %8.2f", stage_seconds(j, HM::stage_name(HM::Stage(k))));
@@ -176,7 +186,9 @@ int main(int argc, char** argv)
                     json_number(j, "zigzag_surface", p));
       }
       if(stop >= HM::STAGE_CORRECTION)
-        std::printf(" %7.2f %9.2f", json_number(j, "correction_fix_seconds"), json_number(j, "correction_resmoothing_seconds"));
+        std::printf(" %7.2f %9.2f %7.1f %7.1f %9.1f", json_number(j, "correction_fix_seconds"),
+                    json_number(j, "correction_resmoothing_seconds"), json_number(j, "matched_angle_max_after_correction_deg"),
+                    json_number(j, "matched_angle_max_after_resmoothing_deg"), json_number(j, "resmoothing_energy_after"));
       if(stop >= HM::STAGE_MAP)
       {
         // the map object is written even when the map has flipped cells (the stage then fails)

@@ -49,6 +49,8 @@ const char* usage =
   "                   columns U V W) instead of computing one; needs a tet-mesh INPUT\n"
   "  --diffusion-steps N  diffusion-and-projection steps of the frame field (default 16;\n"
   "                   0 = linear solve and smoothing only)\n"
+  "  --resmoothing M  frame re-smoothing after the correction: gauss-seidel (default)\n"
+  "                   or gauss-newton (the paper's penalty and Euler-angle solves)\n"
   "  --stop-after S   stop after stage S: tets, field, singularities, correction, map, hexes\n"
   "  --threads N      worker threads (default 1; results do not depend on N)\n"
   "  --max-memory M   memory the run may use, in MiB (default: what the machine has\n"
@@ -147,6 +149,14 @@ int main(int argc, char** argv)
         long n = parse_integer(a, next); ++i;
         if(n < 0 || n > 1000) throw Bad_argument{"--diffusion-steps must be between 0 and 1000"};
         options.frame_field.diffusion_steps = int(n);
+      }
+      else if(a == "--resmoothing")
+      {
+        if(!next) throw Bad_argument{a + " needs a value"};
+        const std::string v = next; ++i;
+        if(v == "gauss-newton") options.correction.resmoothing_method = HM::RESMOOTHING_GAUSS_NEWTON;
+        else if(v == "gauss-seidel") options.correction.resmoothing_method = HM::RESMOOTHING_GAUSS_SEIDEL;
+        else throw Bad_argument{"--resmoothing: unknown method '" + v + "' (gauss-newton, gauss-seidel)"};
       }
       else if(a == "--max-memory")
       {

@@ -76,7 +76,8 @@ def main():
         check(r.returncode == 0 and "Usage" in r.stdout and "--stop-after" in r.stdout, "--help")
         for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
                      ["--hex-size", "-1"], ["--feature-angle", "400"], ["--stop-after", "never"],
-                     ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"]):
+                     ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"],
+                     ["--resmoothing", "newton"], ["--resmoothing"]):
             r = run(hexmesh, args, work)
             check(r.returncode == 2 and r.stderr.strip(), "options %s: exit %d" % (args, r.returncode))
             check(not os.listdir(work), "options %s wrote files" % args)
@@ -119,6 +120,24 @@ def main():
                 vtk = f.read()
             stage = vtk.split("SCALARS stage int 1\nLOOKUP_TABLE default\n")[1].split()
             check("0" in stage and "1" in stage, "%s: the graph file has the graph before and after" % model)
+
+        # --- the paper's re-smoothing (--resmoothing gauss-newton): it ran, lowered the energy,
+        # and its map is the same with two threads (its sums are added in a fixed order)
+        maps = []
+        for tag, extra in (("t1", []), ("t2", ["--threads", "2"])):
+            out = os.path.join(work, "gn_" + tag)
+            r = run(hexmesh, ["shape:cylinder", "-o", out, "--resmoothing", "gauss-newton", "--stop-after", "map",
+                              "--quiet"] + extra, work)
+            check(r.returncode == 0, "cylinder --resmoothing gauss-newton: exit %d: %s" % (r.returncode, r.stderr))
+            with open(out + ".report.json") as f:
+                rep = json.load(f)
+            d = rep["details"]
+            check(d["resmoothing_gauss_newton_steps"] > 0, "gauss-newton: penalty steps taken")
+            check(d["resmoothing_energy_after"] < d["resmoothing_energy_before"], "gauss-newton: energy lowered")
+            check(rep["map"] is not None and rep["map"]["flipped_cells"] == 0, "gauss-newton: cylinder map without flips")
+            with open(out + ".map.vtk", "rb") as f:
+                maps.append(f.read())
+        check(maps[0] == maps[1], "gauss-newton: the same map with 1 and 2 threads")
 
         # --- --stop-after map: the parametrized tets for viewing, map figures in the report
         for model, ok in (("shape:cube", True), ("shape:box-with-hole", True)):

@@ -392,6 +392,114 @@ static void test_compound_loop()
   HM_CHECK_THROWS(HM::correct_singularities(m, o), HM::CORRECTION_FAILED);
 }
 
+// ------------------------------------------------------------ re-smoothing
+// A known minimiser: the cube's tet mesh with identity matchings and each boundary facet's
+// normal axis along its (axis-aligned) normal has F = I everywhere at energy zero.  Frames
+// turned away from I by up to 0.3 rad must come back, by either method, and the paper's
+// Gauss-Newton must reach the minimum to a millionth of the energy it started from.
+static void test_resmoothing_known_minimum()
+{
+  HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::make_cube_surface(), HM::parameters::tet_size(0.1));
+  const std::size_t n = m.cells.size();
+  m.frames.assign(n, Eigen::Matrix3d::Identity());
+  m.matchings.assign(n, {{G::identity, G::identity, G::identity, G::identity}});
+  m.normal_axes.assign(n, {{-1, -1, -1, -1}});
+  for(std::size_t c = 0; c < n; ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+      {
+        const std::array<int, 3> f = m.facet(int(c), i);
+        auto at = [&](int v) { return Eigen::Vector3d(m.points[v].x(), m.points[v].y(), m.points[v].z()); };
+        const Eigen::Vector3d nv = (at(f[1]) - at(f[0])).cross(at(f[2]) - at(f[0]));
+        int k = 0;
+        for(int a = 1; a < 3; ++a)
+          if(std::abs(nv[a]) > std::abs(nv[k])) k = a;
+        m.normal_axes[c][i] = std::int8_t(2 * k + (nv[k] < 0));
+      }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::vector<Eigen::Matrix3d> turned(n);
+  for(std::size_t c = 0; c < n; ++c)
+  {
+    Eigen::Vector3d w(u(rng), u(rng), u(rng));
+    w *= 0.3 * std::abs(u(rng)) / w.norm();
+    turned[c] = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  }
+  // Gauss-Newton (both phases), the Euler-angle phase alone, Gauss-Seidel
+  for(int run = 0; run < 3; ++run)
+  {
+    m.frames = turned;
+    HM::Correction_options o;
+    o.resmoothing_method = run < 2 ? HM::RESMOOTHING_GAUSS_NEWTON : HM::RESMOOTHING_GAUSS_SEIDEL;
+    o.gauss_newton_iterations = run == 0 ? 30 : 0; // to the minimum, not to the pipeline's stopping rule
+    o.euler_iterations = 30;
+    HM::Resmoothing_info info;
+    HM::resmooth_frames(m, o, &info);
+    const std::string name = run == 0 ? "Gauss-Newton" : run == 1 ? "Euler angles alone" : "Gauss-Seidel";
+    HM_CHECK(info.energy_before > 0);
+    hm_test::report(info.energy_after < info.energy_before, "re-smoothing lowers the energy", __FILE__, __LINE__, name);
+    double worst = 0; // degrees from I
+    for(const Eigen::Matrix3d& F : m.frames)
+    {
+      HM_CHECK((F.transpose() * F - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+      HM_CHECK(F.determinant() > 0);
+      worst = std::max(worst, std::acos(std::max(-1., std::min(1., 0.5 * (F.trace() - 1)))) * 180. / CGAL_PI);
+    }
+    std::cout << name << ": energy " << info.energy_before << " -> " << info.energy_after << ", worst frame "
+              << worst << " deg from I; steps " << info.gauss_newton_steps << " + " << info.euler_steps
+              << ", orthonormality error after the penalty " << info.orthonormality_error << std::endl;
+    hm_test::report(worst < 5., "frames back near the minimiser", __FILE__, __LINE__, name);
+    if(run < 2)
+    {
+      hm_test::report(info.energy_after < 1e-6 * info.energy_before, "Gauss-Newton reaches the minimum", __FILE__,
+                      __LINE__, name);
+      HM_CHECK(worst < 0.1);
+    }
+    if(run == 0)
+    {
+      HM_CHECK(info.gauss_newton_steps > 0);
+      HM_CHECK(info.orthonormality_error > 0); // the penalty phase leaves SO(3), the Euler phase returns
+    }
+    if(run == 1) HM_CHECK(info.gauss_newton_steps == 0 && info.euler_steps > 0);
+  }
+  // bad options are refused, and leave the frames as they were
+  m.frames = turned;
+  HM::Correction_options bad;
+  bad.orthonormality_weight = 0;
+  HM_CHECK_THROWS(HM::resmooth_frames(m, bad), HM::INVALID_ARGUMENT);
+  HM_CHECK(m.frames == turned);
+}
+
+// On the corrected sphere both methods lower the same energy; Gauss-Newton, which solves
+// for all frames at once, must end at least as low as the sweeps
+static void test_resmoothing_methods()
+{
+  HM::Tetrahedral_mesh m = HM::tetrahedralize(HM::IO::read_surface(data_dir + "/sphere.off"), HM::parameters::tet_size(0.03));
+  HM::refine_boundary_cells(m);
+  HM::compute_frame_field(m);
+  HM::compute_matchings(m);
+  HM::Correction_options o;
+  o.resmooth = false;
+  HM::correct_singularities(m, o);
+  double energy[2] = {0, 0};
+  for(int k = 0; k < 2; ++k)
+  {
+    HM::Tetrahedral_mesh copy = m;
+    HM::Correction_options r;
+    r.resmoothing_method = k == 0 ? HM::RESMOOTHING_GAUSS_NEWTON : HM::RESMOOTHING_GAUSS_SEIDEL;
+    HM::Resmoothing_info info;
+    const double angle_before = HM::max_matched_angle(copy);
+    HM::resmooth_frames(copy, r, &info);
+    energy[k] = info.energy_after;
+    HM_CHECK(info.energy_after < info.energy_before);
+    if(k == 0) HM_CHECK(info.gauss_newton_steps > 0 && info.euler_steps > 0);
+    HM_CHECK(HM::max_matched_angle(copy) < angle_before);
+    for(const Eigen::Matrix3d& F : copy.frames) HM_CHECK((F.transpose() * F - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+  }
+  std::cout << "sphere re-smoothing energy: Gauss-Newton " << energy[0] << ", Gauss-Seidel " << energy[1] << std::endl;
+  HM_CHECK(energy[0] <= energy[1]);
+}
+
 // ------------------------------------------------------------ models
 static void check_corrected(HM::Tetrahedral_mesh& m, const std::string& name, bool max_angle_drops = true)
 {
@@ -562,6 +670,8 @@ int main()
   test_mixed_zigzag();
   test_lift();
   test_compound_loop();
+  test_resmoothing_known_minimum();
+  test_resmoothing_methods();
   test_models();
   return hm_test::finish("test_correction");
 }

@@ -31,6 +31,18 @@ namespace Hexahedral_meshing {
 CGAL_HM_INLINE void apply_facet_transformation(Tetrahedral_mesh& mesh, int c, int i, Octahedral_group::Element Q);
 
 /// \ingroup PkgHexahedralMeshingRef
+/// how `resmooth_frames()` goes on after its linear least squares
+enum Resmoothing_method
+{
+  /// the paper's (§5.4): Gauss-Newton on unconstrained frames with the orthonormality
+  /// penalty, then Gauss-Newton on ZYZ Euler angles, so that every frame is a rotation
+  RESMOOTHING_GAUSS_NEWTON,
+  /// Gauss-Seidel sweeps on rotations: each frame the polar projection of its neighbours'
+  /// matched frames, a single boundary axis kept exact
+  RESMOOTHING_GAUSS_SEIDEL
+};
+
+/// \ingroup PkgHexahedralMeshingRef
 /// Options of `correct_singularities()`.
 struct Correction_options
 {
@@ -41,15 +53,42 @@ struct Correction_options
   bool lift_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (§6.4)
   bool resmooth = true;
-  /// Gauss-Seidel sweeps of the re-smoothing on rotations
+  /// Gauss-Seidel by default: the same hexes and quality (to 1e-2 in scaled Jacobian) on
+  /// the bundled models as the paper's Gauss-Newton, 5-8 times faster (see the manual)
+  Resmoothing_method resmoothing_method = RESMOOTHING_GAUSS_SEIDEL;
+  /// the weight w of the penalty w ||F^T F - I||^2 (per cell, times its mean facet weight)
+  double orthonormality_weight = 100.;
+  /// largest numbers of steps of the two Gauss-Newton phases, with the penalty and on Euler
+  /// angles (each also stops when a step lowers the energy by less than 1e-3 of itself, or
+  /// no step along its direction lowers it)
+  int gauss_newton_iterations = 10, euler_iterations = 10;
+  /// relative residual to which each Gauss-Newton step's system is solved (block-
+  /// preconditioned conjugate gradients): inexact steps, 1e-2 took 30% less time than
+  /// 1e-3 for the same energy to 0.5% on the sphere at 175k tets
+  double gauss_newton_tolerance = 1e-2;
+  /// Gauss-Seidel sweeps of the re-smoothing on rotations (`RESMOOTHING_GAUSS_SEIDEL`)
   int resmoothing_iterations = 10;
-  /// relative residual of the re-smoothing's linear least squares (conjugate gradients,
-  /// warm-started at the current frames; the Gauss-Seidel sweeps refine after it).  1e-3
+  /// relative residual of the re-smoothing's linear solves (conjugate gradients; the
+  /// least squares warm-started at the current frames).  For the least squares, 1e-3
   /// and 1e-6 give the same hex meshes on every model that meshes; 1e-6 cost 16 s of CG
   /// at 206k fandisk tets, 1e-3 none (the warm start already meets it)
   double resmoothing_tolerance = 1e-3;
   /// weight of the boundary alignment in the re-smoothing
   double boundary_weight = 100.;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// What `resmooth_frames()` did.
+struct Resmoothing_info
+{
+  /// the energy sum_facets w ||F_t - F_s R_st||^2 + sum_boundary lambda ||F a - n||^2 before
+  /// and after
+  double energy_before = 0, energy_after = 0;
+  /// steps of the Gauss-Newton phases (`RESMOOTHING_GAUSS_NEWTON`)
+  int gauss_newton_steps = 0, euler_steps = 0;
+  /// largest ||F^T F - I||_F after the penalty phase, before the Euler angles make every
+  /// frame a rotation
+  double orthonormality_error = 0;
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -71,6 +110,8 @@ struct Correction_info
   /// pass): before and after it.  The largest matched angle may still grow, where two
   /// boundary facets on either side of a one-tet-thick part constrain one interior facet.
   double energy_before_resmoothing = 0, energy_after_resmoothing = 0;
+  /// the last pass's re-smoothing
+  Resmoothing_info resmoothing;
   double seconds_fix = 0, seconds_resmoothing = 0;
 };
 
@@ -121,14 +162,18 @@ CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& mesh, long* ce
 CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// re-smooths `mesh.frames` with the matchings fixed (§5.4): the linear least-squares
-/// frames (unconstrained 3x3, sum_f w ||F_t - F_s R_st||^2 plus boundary alignment of the
-/// parameter normal axes, three right-hand sides of one sparse SPD system solved by conjugate
-/// gradients with a diagonal preconditioner, warm-started, to the relative residual
-/// `Correction_options::resmoothing_tolerance`), then
-/// Gauss-Seidel sweeps on SO(3) (each cell the polar projection of its neighbours'
-/// matched frames, its boundary axes exact).
-CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& mesh, const Correction_options& options = Correction_options());
+/// re-smooths `mesh.frames` with the matchings fixed (§5.4, DESIGN.md §6.4).  The energy is
+/// sum_facets w ||F_t - F_s R_st||^2 (w = area / centroid distance) plus the boundary alignment
+/// lambda ||F a - n||^2 of each boundary facet's parameter normal axis a.  (1) Linear least
+/// squares over unconstrained 3x3 frames: three right-hand sides of one sparse SPD system,
+/// conjugate gradients with a diagonal preconditioner, warm-started, to the relative
+/// residual `Correction_options::resmoothing_tolerance`; the result projected to rotations.
+/// Then, by `Correction_options::resmoothing_method`, either (2) Gauss-Newton with the
+/// penalty w ||F^T F - I||^2 and (3) Gauss-Newton on ZYZ Euler angles (each frame a rotation
+/// exactly), or Gauss-Seidel sweeps on SO(3).  Throws `Error(INVALID_ARGUMENT)` on a
+/// non-positive orthonormality weight or a negative iteration count.
+CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& mesh, const Correction_options& options = Correction_options(),
+                                    Resmoothing_info* info = nullptr);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// the largest angle (degrees) between the matched frames `F_s R_st` and `F_t` of

@@ -209,6 +209,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
     rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
     rep.details.emplace_back("resmoothing_energy_after", corr.energy_after_resmoothing);
+    rep.details.emplace_back("resmoothing_gauss_newton_steps", double(corr.resmoothing.gauss_newton_steps));
+    rep.details.emplace_back("resmoothing_euler_steps", double(corr.resmoothing.euler_steps));
+    rep.details.emplace_back("resmoothing_orthonormality_error", corr.resmoothing.orthonormality_error);
     rep.details.emplace_back("surface_folds_after_correction", double(corr.after.fold));
     finish_stage(STAGE_CORRECTION, t_corr,
                  std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +

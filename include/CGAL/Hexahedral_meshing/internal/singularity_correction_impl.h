@@ -10,6 +10,7 @@
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/internal/parallel.h>
+#include <CGAL/Hexahedral_meshing/internal/frame_resmoothing_impl.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -63,39 +64,6 @@ inline int facet_with_vertices(const Tetrahedral_mesh& m, int c, int a, int b, i
       return i;
   }
   return -1;
-}
-
-inline Eigen::Matrix3d polar_rotation(const Eigen::Matrix3d& M)
-{
-  // Newton's iteration X <- (X + X^-T) / 2 converges quadratically to the rotation of a
-  // well-conditioned M with positive determinant (the re-smoothing's sums of matched
-  // neighbour frames nearly always are): 3-4 times faster than an SVD; anything else, or
-  // no convergence, takes the SVD
-  const double scale = M.norm();
-  if(scale > 0 && M.determinant() > 0.05 * scale * scale * scale)
-  {
-    Eigen::Matrix3d X = M * (std::sqrt(3.) / scale);
-    for(int k = 0; k < 20; ++k)
-    {
-      const Eigen::Matrix3d Y = 0.5 * (X + X.inverse().transpose());
-      const double change = (Y - X).squaredNorm();
-      X = Y;
-      if(change < 1e-26) return X;
-    }
-  }
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d U = svd.matrixU(), V = svd.matrixV();
-  if((U * V.transpose()).determinant() < 0) U.col(2) = -U.col(2);
-  return U * V.transpose();
-}
-
-inline Eigen::Vector3d point_vector(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
-
-inline Eigen::Vector3d facet_normal_vector(const Tetrahedral_mesh& m, int c, int i)
-{
-  const std::array<int, 3> f = m.facet(c, i);
-  const Eigen::Vector3d p = point_vector(m.points[f[0]]);
-  return (point_vector(m.points[f[1]]) - p).cross(point_vector(m.points[f[2]]) - p);
 }
 
 // The fan from x-p to x-q through the link of x: a shortest path p v_1 ... q over the
@@ -651,186 +619,6 @@ inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_ad
 
 } // namespace internal
 
-namespace internal {
-// sum over interior facets of ||F_t - F_s R_st||_F^2: the energy the re-smoothing lowers
-inline double matching_energy(const Tetrahedral_mesh& m)
-{
-  double e = 0;
-  for(std::size_t s = 0; s < m.cells.size(); ++s)
-    for(int i = 0; i < 4; ++i)
-    {
-      const int t = m.neighbors[s][i];
-      if(t > int(s)) e += (m.frames[t] - m.frames[s] * G::to_matrix3d(m.matchings[s][i])).squaredNorm();
-    }
-  return e;
-}
-} // namespace internal
-
-CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& m)
-{
-  double mx = 0;
-  for(std::size_t c = 0; c < m.cells.size(); ++c)
-    for(int i = 0; i < 4; ++i)
-    {
-      const int n = m.neighbors[c][i];
-      if(n <= int(c)) continue;
-      const Eigen::Matrix3d E = (m.frames[c] * Octahedral_group::to_matrix3d(m.matchings[c][i])).transpose() * m.frames[n];
-      mx = (std::max)(mx, std::acos((std::max)(-1., (std::min)(1., 0.5 * (E.trace() - 1)))) * 180. / CGAL_PI);
-    }
-  return mx;
-}
-
-CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& m, const Correction_options& o)
-{
-  using namespace internal;
-  const std::size_t n = m.cells.size();
-  CGAL_precondition(m.frames.size() == n && m.matchings.size() == n && m.normal_axes.size() == n);
-  // weights: area / centroid distance, as for the field
-  std::vector<Eigen::Vector3d> centroid(n);
-  for(std::size_t c = 0; c < n; ++c)
-  {
-    Eigen::Vector3d s = Eigen::Vector3d::Zero();
-    for(int v : m.cells[c]) s += point_vector(m.points[v]);
-    centroid[c] = s / 4.;
-  }
-  std::vector<std::array<double, 4> > w(n, {{0, 0, 0, 0}});
-  // boundary data per cell: sum over its boundary facets of lambda n a^T and lambda a a^T
-  std::vector<Eigen::Matrix3d> bNa(n, Eigen::Matrix3d::Zero()), bAA(n, Eigen::Matrix3d::Zero());
-  std::vector<int> single_axis(n, -1); // the one boundary constraint of a cell, if it has one
-  std::vector<Eigen::Vector3d> single_normal(n), single_a(n);
-  std::vector<Eigen::Matrix<double, 3, 3> > rows_rhs(n, Eigen::Matrix3d::Zero()); // b for the 3 row systems
-  for(std::size_t c = 0; c < n; ++c)
-  {
-    int nb = 0;
-    for(int i = 0; i < 4; ++i)
-    {
-      const Eigen::Vector3d nv = facet_normal_vector(m, int(c), i);
-      const double area = 0.5 * nv.norm();
-      const int t = m.neighbors[c][i];
-      if(t >= 0)
-        w[c][i] = area / (std::max)((centroid[c] - centroid[t]).norm(), 1e-300);
-      else
-      {
-        const std::pair<int, int> ax = m.parameter_normal_axis(int(c), i);
-        const Eigen::Vector3d a = double(ax.second) * Eigen::Vector3d::Unit(ax.first);
-        const Eigen::Vector3d normal = nv.normalized();
-        const double lambda = o.boundary_weight * area / (std::max)((centroid[c] - point_vector(m.points[m.facet(int(c), i)[0]])).norm(), 1e-300);
-        bNa[c] += lambda * normal * a.transpose();
-        bAA[c] += lambda * a * a.transpose();
-        ++nb;
-        single_axis[c] = nb == 1 ? i : -2;
-        single_normal[c] = normal;
-        single_a[c] = a;
-      }
-    }
-  }
-  // (1) linear least squares: the rows r_d of every F_t solve one SPD system
-  //     A_tt = sum w I + bAA, A_ts = -w R_st^T; right-hand side (bNa row d)^T
-  typedef Eigen::Matrix<double, 3, 1> V3;
-  auto apply = [&](const std::vector<V3>& x, std::vector<V3>& y) {
-    parallel_for_each_index(n, [&](std::size_t t) {
-      V3 r = bAA[t] * x[t];
-      for(int i = 0; i < 4; ++i)
-      {
-        const int s = m.neighbors[t][i];
-        if(s < 0) continue;
-        // R_st = matching from s to t = inverse of matchings[t][i]
-        const Eigen::Matrix3d Rts = Octahedral_group::to_matrix3d(m.matchings[t][i]);
-        r += w[t][i] * (x[t] - Rts * x[s]); // R_st^T = R_ts
-      }
-      y[t] = r;
-    });
-  };
-  // one sparse SPD matrix for the three row systems (3 unknowns per cell), solved by
-  // conjugate gradients with a diagonal preconditioner, warm-started at the current frames
-  // (the matchings changed only near the corrected edges).  An incomplete Cholesky
-  // preconditioner took as many seconds of CG, plus 2.3 s to factorise (its ordering
-  // mostly), on fandisk at 121k tets
-  {
-    std::vector<Eigen::Triplet<double> > trip;
-    trip.reserve(n * 9 * 5);
-    for(std::size_t t = 0; t < n; ++t)
-    {
-      Eigen::Matrix3d D = bAA[t];
-      for(int i = 0; i < 4; ++i)
-      {
-        const int s = m.neighbors[t][i];
-        if(s < 0) continue;
-        D += w[t][i] * Eigen::Matrix3d::Identity();
-        const Octahedral_group::Matrix& Rts = Octahedral_group::matrix(m.matchings[t][i]);
-        for(int a = 0; a < 3; ++a)
-          for(int b = 0; b < 3; ++b)
-            if(Rts[a][b] != 0) trip.emplace_back(int(3 * t + a), 3 * s + b, -w[t][i] * Rts[a][b]);
-      }
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b)
-          if(D(a, b) != 0) trip.emplace_back(int(3 * t + a), int(3 * t + b), D(a, b));
-    }
-    Eigen::SparseMatrix<double> A(int(3 * n), int(3 * n));
-    A.setFromTriplets(trip.begin(), trip.end());
-    // the matchings changed only near the corrected edges: where the current frames already
-    // solve the system to the tolerance (measured: every row at 206k fandisk tets), no
-    // iteration runs
-    std::array<Eigen::VectorXd, 3> b, x0;
-    bool solved = true;
-    for(int d = 0; d < 3; ++d)
-    {
-      b[d].resize(3 * n);
-      x0[d].resize(3 * n);
-      for(std::size_t t = 0; t < n; ++t)
-      {
-        b[d].segment<3>(3 * t) = bNa[t].row(d).transpose();
-        x0[d].segment<3>(3 * t) = m.frames[t].row(d).transpose();
-      }
-      const double bn = b[d].norm();
-      if((b[d] - A * x0[d]).norm() > o.resmoothing_tolerance * (bn > 0 ? bn : 1.)) solved = false;
-    }
-    if(!solved)
-    {
-      Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                               Eigen::DiagonalPreconditioner<double> > cg;
-      cg.setTolerance(o.resmoothing_tolerance);
-      cg.setMaxIterations(2000);
-      cg.compute(A);
-      for(int d = 0; d < 3; ++d)
-      {
-        const Eigen::VectorXd x = cg.solveWithGuess(b[d], x0[d]);
-        for(std::size_t t = 0; t < n; ++t) m.frames[t].row(d) = x.segment<3>(3 * t).transpose();
-      }
-    }
-  }
-  for(std::size_t t = 0; t < n; ++t) m.frames[t] = polar_rotation(m.frames[t]);
-  // (2) Gauss-Seidel on SO(3): each frame maximises tr(F^T M), M the weighted sum of the
-  //     matched neighbour frames F_s R_st plus the boundary terms; a single boundary facet
-  //     is kept exact (F a = n, the best rotation about n)
-  for(int sweep = 0; sweep < o.resmoothing_iterations; ++sweep)
-    for(std::size_t t = 0; t < n; ++t)
-    {
-      Eigen::Matrix3d M = bNa[t];
-      for(int i = 0; i < 4; ++i)
-      {
-        const int s = m.neighbors[t][i];
-        if(s < 0) continue;
-        const Eigen::Matrix3d Rst = Octahedral_group::to_matrix3d(Octahedral_group::inverse(m.matchings[t][i]));
-        M += w[t][i] * m.frames[s] * Rst;
-      }
-      if(single_axis[t] >= 0)
-      {
-        // F a = n: start from any such frame F0 and turn it about n
-        const Eigen::Vector3d nn = single_normal[t], a = single_a[t];
-        const Eigen::Matrix3d F0 = Eigen::Quaterniond::FromTwoVectors(a, nn).toRotationMatrix();
-        const Eigen::Matrix3d K = M * F0.transpose();
-        Eigen::Matrix3d S;
-        S << 0, -nn.z(), nn.y(), nn.z(), 0, -nn.x(), -nn.y(), nn.x(), 0;
-        const double cc = K.trace() - nn.dot(K * nn), ss = (S.cwiseProduct(K)).sum();
-        const double phi = std::atan2(ss, cc);
-        m.frames[t] = Eigen::AngleAxisd(phi, nn).toRotationMatrix() * F0;
-      }
-      else
-        m.frames[t] = polar_rotation(M);
-    }
-}
-
 CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, const Correction_options& o,
                                                        Correction_info* info_ptr)
 {
@@ -900,7 +688,7 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
     if(o.resmooth)
     {
       info.energy_before_resmoothing = internal::matching_energy(m);
-      resmooth_frames(m, o);
+      resmooth_frames(m, o, &info.resmoothing);
       info.energy_after_resmoothing = internal::matching_energy(m);
     }
     seconds_resmoothing += timer.time();
