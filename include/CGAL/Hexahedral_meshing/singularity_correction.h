@@ -54,7 +54,7 @@ struct Correction_options
   /// re-smooth the frames with the corrected matchings fixed (§6.4)
   bool resmooth = true;
   /// Gauss-Seidel by default: the same hexes and quality (to 1e-2 in scaled Jacobian) on
-  /// the bundled models as the paper's Gauss-Newton, 5-8 times faster (see the manual)
+  /// the bundled models as the paper's Gauss-Newton, 5-13 times faster (see the manual)
   Resmoothing_method resmoothing_method = RESMOOTHING_GAUSS_SEIDEL;
   /// the weight w of the penalty w ||F^T F - I||^2 (per cell, times its mean facet weight)
   double orthonormality_weight = 100.;
