@@ -53,7 +53,7 @@ struct Correction_options
   bool lift_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (§6.4)
   bool resmooth = true;
-  /// Gauss-Seidel by default: the same hexes and quality (to 1e-2 in scaled Jacobian) on
+  /// Gauss-Seidel by default: the same hexes and quality (scaled Jacobians within 0.012) on
   /// the bundled models as the paper's Gauss-Newton, 5-13 times faster (see the manual)
   Resmoothing_method resmoothing_method = RESMOOTHING_GAUSS_SEIDEL;
   /// the weight w of the penalty w ||F^T F - I||^2 (per cell, times its mean facet weight)
