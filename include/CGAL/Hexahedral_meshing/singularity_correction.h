@@ -63,8 +63,8 @@ struct Correction_options
   /// no step along its direction lowers it)
   int gauss_newton_iterations = 10, euler_iterations = 10;
   /// relative residual to which each Gauss-Newton step's system is solved (block-
-  /// preconditioned conjugate gradients): inexact steps, 1e-2 took 30% less time than
-  /// 1e-3 for the same energy to 0.5% on the sphere at 175k tets
+  /// preconditioned conjugate gradients): inexact steps; 1e-2 and 1e-3 end at the same
+  /// energy to 0.1% on the sphere at 175k tets, 1e-2 12% sooner there
   double gauss_newton_tolerance = 1e-2;
   /// Gauss-Seidel sweeps of the re-smoothing on rotations (`RESMOOTHING_GAUSS_SEIDEL`)
   int resmoothing_iterations = 10;
