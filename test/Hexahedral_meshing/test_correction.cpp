@@ -525,6 +525,7 @@ static void check_corrected(HM::Tetrahedral_mesh& m, const std::string& name, bo
   // sum; the largest angle too, except where two boundary facets on either side of a part
   // one tet thick meet one interior facet: the elk's 1-2 tet thick antlers)
   HM_CHECK(info.energy_after_resmoothing <= info.energy_before_resmoothing + 1e-9);
+  HM_CHECK(info.resmoothing.energy_after <= info.resmoothing.energy_before + 1e-9); // the energy it minimises
   if(max_angle_drops) HM_CHECK(info.matched_angle_after_resmoothing <= info.matched_angle_after_correction + 1e-9);
   for(const Eigen::Matrix3d& F : m.frames) HM_CHECK((F.transpose() * F - Eigen::Matrix3d::Identity()).norm() < 1e-9);
   std::cout << name << ": " << before.counts().compound << " compound, " << before.counts().fold << " folds, " << before.counts().zigzag_inner << "+"

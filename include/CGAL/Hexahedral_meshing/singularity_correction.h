@@ -59,8 +59,8 @@ struct Correction_options
   /// the weight w of the penalty w ||F^T F - I||^2 (per cell, times its mean facet weight)
   double orthonormality_weight = 100.;
   /// largest numbers of steps of the two Gauss-Newton phases, with the penalty and on Euler
-  /// angles (each also stops when a step lowers the energy by less than 1e-3 of itself, or
-  /// no step along its direction lowers it)
+  /// angles (each also stops when a step lowers the energy by less than 1e-3 of itself, when
+  /// no step along its direction lowers it, or when the energy is below 1e-12 of its scale)
   int gauss_newton_iterations = 10, euler_iterations = 10;
   /// relative residual to which each Gauss-Newton step's system is solved (block-
   /// preconditioned conjugate gradients): inexact steps; 1e-2 and 1e-3 end at the same
@@ -106,9 +106,10 @@ struct Correction_info
   /// largest angle (degrees) between matched frames of neighbours: before the correction,
   /// after it (frames unchanged, matchings changed), after the re-smoothing
   double matched_angle_before = 0, matched_angle_after_correction = 0, matched_angle_after_resmoothing = 0;
-  /// what the re-smoothing lowers, sum over interior facets of ||F_t - F_s R_st||^2 (last
-  /// pass): before and after it.  The largest matched angle may still grow, where two
-  /// boundary facets on either side of a one-tet-thick part constrain one interior facet.
+  /// the unweighted sum over interior facets of ||F_t - F_s R_st||^2 (last pass), before
+  /// and after the re-smoothing: a diagnostic; the energy it minimises (facet weights and
+  /// boundary terms) is in `resmoothing`.  The largest matched angle may still grow, where
+  /// two boundary facets on either side of a one-tet-thick part constrain one interior facet.
   double energy_before_resmoothing = 0, energy_after_resmoothing = 0;
   /// the last pass's re-smoothing
   Resmoothing_info resmoothing;

@@ -10,6 +10,7 @@
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/internal/spherical_harmonics.h>
 #include <CGAL/Hexahedral_meshing/internal/parallel.h>
+#include <CGAL/Hexahedral_meshing/internal/block_conjugate_gradients.h>
 #include <CGAL/Hexahedral_meshing/internal/io_utils.h>
 
 #include <CGAL/Real_timer.h>
@@ -329,7 +330,7 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   auto dot = [&](const std::vector<SH9>& a, const std::vector<SH9>& b) {
     return deterministic_sum(n, [&](std::size_t c) { return a[c].dot(b[c]); });
   };
-  std::vector<SH9> b_constraints(n), b(n), x(n), r(n), z(n), p(n), Ap(n);
+  std::vector<SH9> b_constraints(n), b(n), x(n);
   for(std::size_t c = 0; c < n; ++c)
   {
     if(kind[c] == FEATURE) b_constraints[c] = lambda[c] * hard_q[slot[c]];
@@ -339,32 +340,7 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   // preconditioned CG from the current x; returns the iterations
   double tolerance = o.cg_tolerance;
   auto solve = [&](double& rel) {
-    apply_A(x, Ap);
-    parallel_for_each_index(n, [&](std::size_t c) { r[c] = b[c] - Ap[c]; });
-    precondition(r, z);
-    p = z;
-    double rz = dot(r, z);
-    const double bnorm = std::sqrt(dot(b, b));
-    int it = 0;
-    rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
-    for(; it < o.cg_max_iterations && rel > tolerance; ++it)
-    {
-      apply_A(p, Ap);
-      const double pAp = dot(p, Ap);
-      if(!(pAp > 0)) break;
-      const double alpha = rz / pAp;
-      parallel_for_each_index(n, [&](std::size_t c) {
-        x[c] += alpha * p[c];
-        r[c] -= alpha * Ap[c];
-      });
-      rel = std::sqrt(dot(r, r)) / (bnorm > 0 ? bnorm : 1);
-      precondition(r, z);
-      const double rz_new = dot(r, z);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-      parallel_for_each_index(n, [&](std::size_t c) { p[c] = z[c] + beta * p[c]; });
-    }
-    return it;
+    return block_conjugate_gradients(x, b, apply_A, precondition, dot, tolerance, o.cg_max_iterations, &rel);
   };
   b = b_constraints;
   // warm start: every cell takes the target of the constrained cell it was reached from

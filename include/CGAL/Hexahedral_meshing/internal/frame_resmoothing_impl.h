@@ -13,6 +13,7 @@
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
 #include <CGAL/Hexahedral_meshing/internal/parallel.h>
+#include <CGAL/Hexahedral_meshing/internal/block_conjugate_gradients.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -63,44 +64,11 @@ inline Eigen::Vector3d facet_normal_vector(const Tetrahedral_mesh& m, int c, int
   return (point_vector(m.points[f[1]]) - p).cross(point_vector(m.points[f[2]]) - p);
 }
 
-// conjugate gradients on one block (3x1 or 3x3) per cell, from x = 0: the Gauss-Newton
-// steps' systems, whose operators are applied cell by cell without a matrix.  Dot products
-// add in a fixed order (deterministic whatever the thread count).  Returns the iterations.
-template <typename Block, typename Apply, typename Precondition>
-int block_conjugate_gradients(std::vector<Block>& x, const std::vector<Block>& b, const Apply& apply,
-                              const Precondition& precondition, double tolerance, int max_iterations)
+// the inner product of per-cell blocks (3x1 or 3x3), added in a fixed order
+template <typename Block>
+double block_dot(const std::vector<Block>& u, const std::vector<Block>& v)
 {
-  const std::size_t n = b.size();
-  auto dot = [n](const std::vector<Block>& u, const std::vector<Block>& v) {
-    return deterministic_sum(n, [&](std::size_t i) { return u[i].cwiseProduct(v[i]).sum(); });
-  };
-  x.assign(n, Block::Zero());
-  const double bn = std::sqrt(dot(b, b));
-  if(!(bn > 0)) return 0;
-  std::vector<Block> r = b, z(n), p(n), q(n);
-  precondition(r, z);
-  p = z;
-  double rz = dot(r, z);
-  int it = 0;
-  while(it < max_iterations)
-  {
-    ++it;
-    apply(p, q);
-    const double pq = dot(p, q);
-    if(!(pq > 0)) break; // not positive definite along p (cannot happen in exact arithmetic)
-    const double alpha = rz / pq;
-    parallel_for_each_index(n, [&](std::size_t i) {
-      x[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-    });
-    if(std::sqrt(dot(r, r)) <= tolerance * bn) break;
-    precondition(r, z);
-    const double rz_next = dot(r, z);
-    const double beta = rz_next / rz;
-    rz = rz_next;
-    parallel_for_each_index(n, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
-  }
-  return it;
+  return deterministic_sum(u.size(), [&](std::size_t i) { return u[i].cwiseProduct(v[i]).sum(); });
 }
 
 // axial vector of the skew part of M, times two: <[w]x, M> = w . axial(M)
@@ -227,8 +195,9 @@ inline int resmooth_gauss_newton(std::vector<Eigen::Matrix3d>& F, const Resmooth
     p[t] = weight * 0.25 * c[t];
   }
   double E = T.energy(F, &p);
+  const double negligible = T.negligible_energy();
   int steps = 0;
-  for(int k = 0; k < iterations && E > T.negligible_energy(); ++k)
+  for(int k = 0; k < iterations && E > negligible; ++k)
   {
     // minus the half-gradient
     std::vector<Eigen::Matrix3d> b(n);
@@ -292,8 +261,8 @@ inline int resmooth_gauss_newton(std::vector<Eigen::Matrix3d>& F, const Resmooth
         z[t] = P[t] * (S / (c[t] + 4. * p[t]) + K / c[t]);
       });
     };
-    std::vector<Eigen::Matrix3d> d;
-    block_conjugate_gradients(d, b, apply, precondition, tolerance, 500);
+    std::vector<Eigen::Matrix3d> d(n, Eigen::Matrix3d::Zero());
+    block_conjugate_gradients(d, b, apply, precondition, block_dot<Eigen::Matrix3d>, tolerance, 500);
     // backtracking on the energy: Gauss-Newton may overshoot where the penalty is curved
     bool accepted = false;
     double E_next = E;
@@ -339,8 +308,9 @@ inline int resmooth_euler_angles(std::vector<Eigen::Matrix3d>& F, const Resmooth
     return Eigen::Matrix3d(rotation_z(a[0]) * rotation_y(a[1]) * rotation_z(a[2]) * B[t]);
   };
   double E = T.energy(F, nullptr);
+  const double negligible = T.negligible_energy();
   int steps = 0;
-  for(int k = 0; k < iterations && E > T.negligible_energy(); ++k)
+  for(int k = 0; k < iterations && E > negligible; ++k)
   {
     // per facet Q = F_s R_st F_t^T (the Hessian block is -w (tr(Q) I - Q)): stored, so that
     // the CG steps read it in cell order and only omega_s at random (the neighbours' frames
@@ -380,8 +350,8 @@ inline int resmooth_euler_angles(std::vector<Eigen::Matrix3d>& F, const Resmooth
     auto precondition = [&](const std::vector<Eigen::Vector3d>& r, std::vector<Eigen::Vector3d>& z) {
       parallel_for_each_index(n, [&](std::size_t t) { z[t] = Dinv[t] * r[t]; });
     };
-    std::vector<Eigen::Vector3d> omega;
-    block_conjugate_gradients(omega, b, apply, precondition, tolerance, 500);
+    std::vector<Eigen::Vector3d> omega(n, Eigen::Vector3d::Zero());
+    block_conjugate_gradients(omega, b, apply, precondition, block_dot<Eigen::Vector3d>, tolerance, 500);
     std::vector<Eigen::Vector3d> dtheta(n);
     for(std::size_t t = 0; t < n; ++t)
     {
@@ -421,7 +391,8 @@ inline int resmooth_euler_angles(std::vector<Eigen::Matrix3d>& F, const Resmooth
   return steps;
 }
 
-// sum over interior facets of ||F_t - F_s R_st||_F^2: the energy the re-smoothing lowers
+// sum over interior facets of ||F_t - F_s R_st||_F^2, unweighted: the report's diagnostic
+// (the re-smoothing minimises Resmoothing_terms::energy())
 inline double matching_energy(const Tetrahedral_mesh& m)
 {
   double e = 0;

@@ -15,10 +15,6 @@
 #include <CGAL/Real_timer.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
-#include <Eigen/LU>
-#include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <functional>
