@@ -209,6 +209,12 @@ def main():
                 check(code == 3 and ("pinned flat" in rep["errors"][0]) == (pinned > 0) and
                       ("try a smaller" in rep["errors"][0]) == (pinned == 0),
                       "%s: failed map's error fits its %d pinned cells: %s" % (model, pinned, rep["errors"][0]))
+                if pinned > 0:
+                    # the lines are named, and no repair was spent on a map that cannot be valid
+                    d = rep["details"]
+                    check(d["map_pinning_lines"] > 0 and "singular lines" in rep["errors"][0] and
+                          d["map_untangling_iterations"] == 0 and d["map_stiffening_rounds"] == 0,
+                          "%s: pinned map: lines named, repairs skipped: %s" % (model, rep["errors"][0]))
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")

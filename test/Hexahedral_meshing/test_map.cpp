@@ -418,8 +418,29 @@ static void test_pinned_cells()
             << info.flipped_cells << " flipped" << std::endl;
   HM_CHECK(info.pinned_cells > 0);
   HM_CHECK(info.pinned_cells <= info.degenerate_cells);
-  // the tet (0,0,1) (0,0,2) (0,1,2) (1,1,2): one coordinate equal on its four corners
   auto vertex = [](int i, int j, int k) { return (i * 5 + j) * 5 + k; };
+  // the line through the pinned cells is named, with its end on the face x = 0, where its
+  // axis (z) is tangent to the face; nothing was spent on repairs that cannot help
+  HM_CHECK(info.pinning_lines > 0);
+  HM_CHECK(std::binary_search(info.pinning_line_ends.begin(), info.pinning_line_ends.end(), vertex(0, 1, 2)));
+  for(int v : info.pinning_line_ends) HM_CHECK_EQ(m.points[v].x(), 0.);
+  HM_CHECK_EQ(info.stiffening_rounds + info.local_stiffening_rounds + info.integer_search_moves, 0L);
+  HM_CHECK_EQ(info.untangling_iterations, 0L);
+  {
+    // asked for, the repairs run (here they have flipped cells to work on) and still
+    // leave the pinned cells flat
+    HM::Map_options forced;
+    forced.hex_size = 1.;
+    forced.repair_when_pinned = true;
+    HM::Map_info fi;
+    HM::compute_integer_grid_map(m, g, forced, &fi);
+    std::cout << "pinned line, repairs forced: " << fi.degenerate_cells << " degenerate, " << fi.flipped_cells
+              << " flipped, " << fi.untangling_iterations << " untangling iterations" << std::endl;
+    HM_CHECK_EQ(fi.pinned_cells, info.pinned_cells);
+    HM_CHECK(fi.degenerate_cells >= fi.pinned_cells);
+    if(info.flipped_cells > 0) HM_CHECK(fi.local_stiffening_rounds + fi.stiffening_rounds > 0);
+  }
+  // the tet (0,0,1) (0,0,2) (0,1,2) (1,1,2): one coordinate equal on its four corners
   std::array<int, 4> t = {{vertex(0, 0, 1), vertex(0, 0, 2), vertex(0, 1, 2), vertex(1, 1, 2)}};
   std::sort(t.begin(), t.end());
   int found = -1;
@@ -501,6 +522,7 @@ static void test_feature_angle()
     Prepared p = prepare(fandisk, 0.03, HM::Correction_options(), angle[k]);
     HM::Map_options mo;
     mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+    mo.repair_when_pinned = true; // as measured, with the repairs
     HM::Map_info mi;
     const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &mi);
     flipped[k] = long(mi.flipped_cells);

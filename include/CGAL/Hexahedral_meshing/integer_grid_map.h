@@ -56,6 +56,10 @@ struct Map_options
   /// the integers kept; the result is kept if fewer cells are flipped (0: none).  Above
   /// 10k cells the budget shrinks to 3e7 / cells iterations (about 10 s on one core)
   int untangling_iterations = 3000;
+  /// run the three repairs above even when cells are pinned flat by the constraints
+  /// (`Map_info::pinned_cells`), which makes the map invalid whatever they do; by default
+  /// they are skipped then (on fandisk they took 96% of the failing map's time)
+  bool repair_when_pinned = false;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
   int straighten_iterations = 20;
@@ -125,6 +129,16 @@ struct Map_info
   /// is a boundary patch's integer): a lower bound of `degenerate_cells` that only a
   /// different singularity graph can lower
   long pinned_cells = 0;
+  /// the interior singular lines (`Singularity_graph::polylines`) through pinned cells, and
+  /// those of their ends on the surface that are not proper (vertex indices, sorted; proper:
+  /// a smooth vertex with an admissible angle defect, where the axis is normal to the
+  /// surface).  Such a line is straight in
+  /// parameter space with its transverse coordinates fixed; ending on a crease vertex (two
+  /// faces with different axes) or on a smooth vertex without angle defect (axis tangent to
+  /// the surface), one of them is a boundary patch's integer, so the whole line lies in that
+  /// boundary plane in parameter space
+  long pinning_lines = 0;
+  std::vector<int> pinning_line_ends;
   /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before
   /// and after rounding
   double energy_continuous = 0, energy = 0;

@@ -628,6 +628,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
       }
       return true;
     };
+    std::vector<char> in_pinned(m.number_of_vertices(), 0);
     for(int c = 0; c < nc; ++c)
     {
       bool pinned = false;
@@ -637,8 +638,44 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         pinned = same(v0, xvar(c, 1, d)) && same(v0, xvar(c, 2, d)) && same(v0, xvar(c, 3, d));
       }
       info.pinned_cells += pinned;
+      if(pinned)
+        for(int v : m.cells[c]) in_pinned[v] = 1;
+    }
+    // the interior lines through pinned cells, and where they reach the surface.  A line is
+    // straight in parameter space: its two transverse coordinates are the same along it.  An
+    // end on a boundary vertex whose facets are labelled with an axis transverse to the line
+    // (a crease vertex, whose two faces have different axes, or a smooth vertex without angle
+    // defect, where the line is tangent) gives one of them the boundary's integer: the whole
+    // line lies in that boundary plane, and the cells between it and the surface are flat
+    if(info.pinned_cells > 0)
+    {
+      const std::vector<char> on_boundary = boundary_vertex_flags(m);
+      // proper ends: smooth boundary vertices with an admissible angle defect, where a
+      // line's axis is normal to the surface (the lines' rule in the correction's lifts)
+      std::vector<char> proper(m.number_of_vertices(), 0), on_feature(m.number_of_vertices(), 0);
+      for(const auto& f : m.feature_edges) on_feature[f[0]] = on_feature[f[1]] = 1;
+      for(const Singular_vertex& v : graph.boundary_vertices)
+        proper[v.vertex] = v.admissible() && !on_feature[v.vertex];
+      for(const Singular_polyline& pl : graph.polylines)
+      {
+        if(pl.surface || pl.vertices.empty()) continue;
+        bool through = false;
+        for(int v : pl.vertices) through = through || in_pinned[v];
+        if(!through) continue;
+        ++info.pinning_lines;
+        for(int v : {pl.vertices.front(), pl.vertices.back()})
+          if(on_boundary[v] && !proper[v])
+            info.pinning_line_ends.push_back(v);
+      }
+      std::sort(info.pinning_line_ends.begin(), info.pinning_line_ends.end());
+      info.pinning_line_ends.erase(std::unique(info.pinning_line_ends.begin(), info.pinning_line_ends.end()),
+                                   info.pinning_line_ends.end());
     }
   }
+  // a pinned cell has no volume whatever the values: the map cannot be valid, and the
+  // repairs below (stiffening, integer search, untangling: 96% of the map's time on fandisk)
+  // cannot change that -- unless asked, they are skipped and the rounded map is the result
+  const bool repairs = info.pinned_cells == 0 || options.repair_when_pinned;
   info.seconds_elimination = timer.time();
   timer.reset();
 
@@ -981,7 +1018,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // share (a patch's translation) stays fixed, freeing it would bring in its whole patch.
   // The global pass (every continuous variable, one symbolic analysis for all its rounds)
   // runs only if cells are still flipped after it.
-  if(options.round && info.flipped_cells > 0 && options.stiffening_rounds > 0)
+  if(options.round && repairs && info.flipped_cells > 0 && options.stiffening_rounds > 0)
   {
     const int rings = 3;
     const std::size_t shared_cap = 256;
@@ -1091,7 +1128,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // ---- 8b. greedy rounding fixes each integer for good; where cells are still flipped,
   // a neighbouring integer vector may not flip them: one step per variable, kept if it
   // lowers the count (each try is two solves with the factorisation already made)
-  if(options.round && mi > 0 && info.flipped_cells > 0)
+  if(options.round && repairs && mi > 0 && info.flipped_cells > 0)
   {
     std::vector<double> best_y = y;
     long best = info.flipped_cells;
@@ -1132,7 +1169,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // ---- 8c. untangling: the quadratic energy does not resist inversion; with the integers
   // kept, the continuous variables minimise a barrier energy that does (map_untangling.h).
   // Cells with a coordinate fixed on all four corners cannot change volume and are left out.
-  if(options.round && info.flipped_cells > 0 && options.untangling_iterations > 0)
+  if(options.round && repairs && info.flipped_cells > 0 && options.untangling_iterations > 0)
   {
     std::vector<int> cont(nfree, -1), cont_vars;
     for(int k = 0; k < nfree; ++k)

@@ -247,6 +247,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
       rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
       rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
+      rep.details.emplace_back("map_pinning_lines", double(mi.pinning_lines));
       rep.details.emplace_back("map_separation_guards", double(mi.separation_guards));
       rep.details.emplace_back("map_guarded_roundings", double(mi.guarded_roundings));
       rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
@@ -267,17 +268,31 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_integer_search_seconds", mi.seconds_integer_search);
       if(mi.flipped_cells > 0)
       {
-        // the hint depends on the cause: cells the constraints alone make flat come from
-        // singular lines lying on a boundary plane, which other sizes rarely cure
-        const std::string hint =
-          mi.pinned_cells > 0
-            ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints: singular lines that run "
-                                                "along the surface, e.g. from a crease whose angle crosses 135 degrees; "
-                                                "hexmesh writes the map to PREFIX.map.vtk, scripts/flipped_clusters.py locates them"
-            : "try a smaller --hex-size or a finer --tet-size";
-        throw Error(MAP_FAILED, "integer-grid map: " + std::to_string(mi.flipped_cells) +
-                                  " cells are flipped in parameter space after rounding, stiffening and untangling (" +
-                                  hint + ")");
+        // the message depends on the cause: cells the constraints alone make flat come
+        // from singular lines lying in a boundary plane, which no size or repair cures
+        std::string message;
+        if(mi.pinned_cells > 0)
+        {
+          std::ostringstream where;
+          where.precision(3);
+          const std::size_t shown = (std::min)(mi.pinning_line_ends.size(), std::size_t(3));
+          for(std::size_t k = 0; k < shown; ++k)
+          {
+            const Point_3& p = r.tets.points[mi.pinning_line_ends[k]];
+            where << (k ? ", " : "") << "(" << p.x() << " " << p.y() << " " << p.z() << ")";
+          }
+          message = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding; " +
+                    std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints whatever the "
+                    "rounding, so no repair was tried: " + std::to_string(mi.pinning_lines) +
+                    " interior singular lines pass through them, which reach the surface at " +
+                    std::to_string(mi.pinning_line_ends.size()) + " vertices with their axis tangent to it (crease "
+                    "vertices or smooth vertices without angle defect), e.g. at " + where.str() +
+                    ", and so lie in a boundary plane in parameter space; hexmesh writes the map to PREFIX.map.vtk";
+        }
+        else
+          message = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding, "
+                    "stiffening and untangling (try a smaller --hex-size or a finer --tet-size)";
+        throw Error(MAP_FAILED, "integer-grid map: " + message);
       }
       finish_stage(STAGE_MAP, timer.time(),
                    std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
