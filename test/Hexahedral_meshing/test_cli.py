@@ -204,17 +204,17 @@ def main():
             print("%s: peak %.0f MiB, estimated %.0f MiB" % (model, peak, est))
             check(rep["map"] is not None and peak <= memory_scale * est + memory_extra, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
             if rep["map"] is not None and rep["map"]["flipped_cells"] > 0:
-                # a failed map's hint follows the cause: pinned cells, or sizes to try
-                pinned = rep["details"]["map_pinned_cells"]
-                check(code == 3 and ("pinned flat" in rep["errors"][0]) == (pinned > 0) and
-                      ("try a smaller" in rep["errors"][0]) == (pinned == 0),
-                      "%s: failed map's error fits its %d pinned cells: %s" % (model, pinned, rep["errors"][0]))
-                if pinned > 0:
-                    # the lines are named, and no repair was spent on a map that cannot be valid
-                    d = rep["details"]
-                    check(d["map_pinning_lines"] > 0 and "singular lines" in rep["errors"][0] and
-                          d["map_untangling_iterations"] == 0 and d["map_stiffening_rounds"] == 0,
-                          "%s: pinned map: lines named, repairs skipped: %s" % (model, rep["errors"][0]))
+                # a failed map's message follows the cause: singular lines pinning cells (named,
+                # and no repair spent on them), or sizes to try
+                d = rep["details"]
+                lines = d["map_pinning_lines"]
+                check(code == 3 and ("singular lines" in rep["errors"][0]) == (lines > 0) and
+                      ("try a smaller" in rep["errors"][0]) == (lines == 0) and
+                      ("pinned flat" in rep["errors"][0]) == (d["map_pinned_cells"] > 0),
+                      "%s: failed map's error fits its %d pinning lines: %s" % (model, lines, rep["errors"][0]))
+                if lines > 0:
+                    check(d["map_untangling_iterations"] == 0 and d["map_stiffening_rounds"] == 0,
+                          "%s: lines pin cells: repairs skipped: %s" % (model, rep["errors"][0]))
 
         # --- dirty input: elk refused, then repaired
         elk = os.path.join(data_dir, "elk.off")

@@ -56,8 +56,8 @@ struct Map_options
   /// the integers kept; the result is kept if fewer cells are flipped (0: none).  Above
   /// 10k cells the budget shrinks to 3e7 / cells iterations (about 10 s on one core)
   int untangling_iterations = 3000;
-  /// run the three repairs above even when cells are pinned flat by the constraints
-  /// (`Map_info::pinned_cells`), which makes the map invalid whatever they do; by default
+  /// run the three repairs above even when singular lines pin cells flat
+  /// (`Map_info::pinning_lines`), which leaves cells flipped whatever they do; by default
   /// they are skipped then (on fandisk they took 96% of the failing map's time)
   bool repair_when_pinned = false;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map

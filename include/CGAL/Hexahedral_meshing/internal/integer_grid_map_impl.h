@@ -672,10 +672,14 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
                                    info.pinning_line_ends.end());
     }
   }
-  // a pinned cell has no volume whatever the values: the map cannot be valid, and the
-  // repairs below (stiffening, integer search, untangling: 96% of the map's time on fandisk)
-  // cannot change that -- unless asked, they are skipped and the rounded map is the result
-  const bool repairs = info.pinned_cells == 0 || options.repair_when_pinned;
+  // a line in a boundary plane with cells between it and the surface: those are flat and
+  // the cells around the line must turn its whole valence on one side of the plane, which
+  // flips some whatever the values (fandisk: never fewer than 30 flipped over every size and
+  // repair tried).  Unless asked, the repairs below (stiffening, integer search, untangling:
+  // 96% of the failing map's time on fandisk) are skipped and the rounded map is the result.
+  // Pinned cells without such a line (a tet with its four corners on one patch) are flat
+  // but need not flip anything: the repairs run (the torus has 3, and maps)
+  const bool repairs = info.pinning_lines == 0 || options.repair_when_pinned;
   info.seconds_elimination = timer.time();
   timer.reset();
 

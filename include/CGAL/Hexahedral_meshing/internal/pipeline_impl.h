@@ -271,7 +271,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
         // the message depends on the cause: cells the constraints alone make flat come
         // from singular lines lying in a boundary plane, which no size or repair cures
         std::string message;
-        if(mi.pinned_cells > 0)
+        if(mi.pinning_lines > 0 && !mo.repair_when_pinned)
         {
           std::ostringstream where;
           where.precision(3);
@@ -291,7 +291,10 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
         }
         else
           message = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding, "
-                    "stiffening and untangling (try a smaller --hex-size or a finer --tet-size)";
+                    "stiffening and untangling (" +
+                    (mi.pinned_cells > 0 ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints; "
+                                         : std::string()) +
+                    "try a smaller --hex-size or a finer --tet-size)";
         throw Error(MAP_FAILED, "integer-grid map: " + message);
       }
       finish_stage(STAGE_MAP, timer.time(),
