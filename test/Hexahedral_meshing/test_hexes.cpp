@@ -136,6 +136,28 @@ static void test_cylinder()
   HM_CHECK(r.report.quality && r.report.quality->sj_min > 0);
   std::cout << "cylinder: " << r.hexes.hexes.size() << " hexes, SJ min " << r.report.quality->sj_min << " mean "
             << r.report.quality->sj_mean << ", Hausdorff " << r.report.quality->hausdorff_rel << std::endl;
+
+  // the pattern search after the Laplacian sweeps raises the minimum and the mean, the mesh
+  // stays valid and on the surface, and the result is deterministic
+  const HM::Hex_mesh raw = HM::extract_hexahedra(r.tets, r.map);
+  HM::Hex_mesh plain = raw, optimised = raw, again = raw;
+  HM::Post_processing_options no_search;
+  no_search.optimization_sweeps = 0;
+  HM::Post_processing_info pi0, pi1;
+  HM::post_process(plain, r.tets, r.surface, no_search, &pi0);
+  HM::post_process(optimised, r.tets, r.surface, HM::Post_processing_options(), &pi1);
+  HM::post_process(again, r.tets, r.surface);
+  const HM::Hex_quality q0 = HM::evaluate_hex_quality(plain, &r.surface);
+  const HM::Hex_quality q1 = HM::evaluate_hex_quality(optimised, &r.surface);
+  std::cout << "cylinder smoothing: SJ min / mean " << q0.sj_min << " / " << q0.sj_mean << " without the pattern search, "
+            << q1.sj_min << " / " << q1.sj_mean << " with it; Hausdorff " << q0.hausdorff_rel << " / "
+            << q1.hausdorff_rel << std::endl;
+  HM_CHECK(HM::check_hex_mesh(optimised).valid);
+  HM_CHECK(q1.sj_min > q0.sj_min + 0.02); // measured 0.794 -> 0.863
+  HM_CHECK(q1.sj_min >= pi1.sj_min_before - 1e-12);
+  HM_CHECK(q1.sj_mean > q0.sj_mean);       // measured 0.9656 -> 0.9693
+  HM_CHECK(q1.hausdorff_rel <= q0.hausdorff_rel * 1.05); // face vertices stay on the surface
+  HM_CHECK(again.points == optimised.points);
 }
 
 // curved models whose singularity graphs are not a product of lines: the torus (genus 1,

@@ -672,10 +672,10 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
                                    info.pinning_line_ends.end());
     }
   }
-  // a line in a boundary plane with cells between it and the surface: those are flat and
-  // the cells around the line must turn its whole valence on one side of the plane, which
-  // flips some whatever the values (fandisk: never fewer than 30 flipped over every size and
-  // repair tried).  Unless asked, the repairs below (stiffening, integer search, untangling:
+  // a line in a boundary plane with cells between it and the surface: those are flat, and
+  // the other cells around the line must make its whole turn (270 or 450 degrees) from that
+  // plane, which has flipped cells on every map measured (fandisk: 24 to 516 over the hex
+  // sizes, tet sizes and feature angles tried, with the repairs).  Unless asked, the repairs below (stiffening, integer search, untangling:
   // 96% of the failing map's time on fandisk) are skipped and the rounded map is the result.
   // Pinned cells without such a line (a tet with its four corners on one patch) are flat
   // but need not flip anything: the repairs run (the torus has 3, and maps)

@@ -31,6 +31,19 @@ inline double min_scaled_jacobian(const Hex_mesh& h, const std::vector<int>& hex
   return q;
 }
 
+// the smallest and the sum of the scaled Jacobians of some hexes
+inline void local_quality(const Hex_mesh& h, const std::vector<int>& hexes, double& q, double& sum)
+{
+  q = std::numeric_limits<double>::infinity();
+  sum = 0;
+  for(int i : hexes)
+  {
+    const double sj = scaled_jacobian(h.corners(std::size_t(i)));
+    q = (std::min)(q, sj);
+    sum += sj;
+  }
+}
+
 } // namespace internal
 
 CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, const Triangle_soup& surface,
@@ -184,17 +197,79 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
       const Point_3 old = h.points[v];
       Point_3 target(x / k, y / k, z / k);
       if(on_face) target = ttree.closest_point(target);
-      const double q0 = min_scaled_jacobian(h, hexes_of[v]);
+      double q0, s0;
+      local_quality(h, hexes_of[v], q0, s0);
       for(double t : {1.0, 0.5, 0.25})
       {
         h.points[v] = old + t * (target - old);
         if(on_face && t != 1.0) h.points[v] = ttree.closest_point(h.points[v]);
-        if(min_scaled_jacobian(h, hexes_of[v]) > q0 + 1e-12) { ++moves; break; }
+        double q1, s1;
+        local_quality(h, hexes_of[v], q1, s1);
+        if(q1 > q0 + 1e-12 || (q1 >= q0 && s1 > s0 + 1e-9)) { ++moves; break; }
         h.points[v] = old;
       }
     }
     info.smoothing_moves += moves;
     if(moves == 0) break;
+  }
+  // then a pattern search per vertex on the same rule (raise the local minimum, or keep
+  // it and raise the local sum): the mean of the neighbours is a good move for a regular
+  // vertex only, around a singular one the best position is elsewhere.  Steps of a tenth
+  // of the vertex's mean edge length, halved when a sweep moves little
+  if(o.optimization_sweeps > 0)
+  {
+    std::vector<double> step(nv, 0.);
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      double l = 0;
+      for(int u : neighbours[v]) l += std::sqrt(CGAL::squared_distance(h.points[u], h.points[v]));
+      if(!neighbours[v].empty()) step[v] = 0.1 * l / double(neighbours[v].size());
+    }
+    const std::vector<double> step0 = step;
+    // a vertex is looked at again only if it or a neighbour moved in the last sweep
+    std::vector<char> active(nv, 1), next(nv, 0);
+    for(int sweep = 0; sweep < o.optimization_sweeps; ++sweep)
+    {
+      long moves = 0, movable = 0;
+      std::fill(next.begin(), next.end(), 0);
+      for(std::size_t v = 0; v < nv; ++v)
+      {
+        if(neighbours[v].empty() || step[v] <= 0 || !active[v]) continue;
+        const bool on_face = boundary[v] && ways[v] == 1 && !tris.empty() && o.optimize_face_vertices;
+        if(boundary[v] && !on_face) continue;
+        ++movable;
+        const Point_3 old = h.points[v];
+        double q0, s0;
+        local_quality(h, hexes_of[v], q0, s0);
+        Point_3 best = old;
+        double bq = q0, bs = s0;
+        for(int d = 0; d < 6; ++d)
+        {
+          const double t = (d % 2 ? -1. : 1.) * step[v];
+          Point_3 c(old.x() + (d / 2 == 0 ? t : 0.), old.y() + (d / 2 == 1 ? t : 0.), old.z() + (d / 2 == 2 ? t : 0.));
+          if(on_face) c = ttree.closest_point(c);
+          h.points[v] = c;
+          double q1, s1;
+          local_quality(h, hexes_of[v], q1, s1);
+          // a face vertex moves only for the minimum: sliding it for the sum spreads the
+          // quads' chords over the curvature (torus at hex size 0.018: Hausdorff 1.94e-3 ->
+          // 2.02e-3 with sum moves, for +0.0004 in the mean)
+          if(q1 > bq + 1e-12 || (!on_face && q1 >= bq && s1 > bs + 1e-9)) { best = c; bq = q1; bs = s1; }
+        }
+        h.points[v] = best;
+        next[v] = 1; // with a halved step if it did not move
+        if(best == old) step[v] *= 0.5;
+        else
+        {
+          ++moves;
+          for(int u : neighbours[v]) next[u] = 1;
+        }
+        if(step[v] < 1e-2 * step0[v]) step[v] = 0; // converged (finer steps gain < 1e-3 in the mean)
+      }
+      info.smoothing_moves += moves;
+      if(movable == 0) break;
+      active.swap(next);
+    }
   }
   info.sj_min_after = nh ? min_scaled_jacobian(h, all) : 0;
   if(info_out) *info_out = info;
