@@ -214,6 +214,21 @@ static void test_models()
     HM_CHECK_EQ(info.relaxed_integer_constraints, 0L);
     HM_CHECK(info.redundant_constraints > 0); // transitions around regular edges repeat each other
     if(md.no_flip) HM_CHECK_EQ(info.flipped_cells, 0L);
+    // the graph's convex crease ends (no hex mesh has one) and the map's pinning lines are
+    // two views of one defect: every crease end is an improper end of a line that pins cells
+    // (fandisk: its two crease switches); the models that map have none
+    std::cout << md.name << ": " << p.graph.crease_ends.size() << " crease ends, " << info.pinning_lines
+              << " pinning lines with " << info.pinning_line_ends.size() << " improper ends" << std::endl;
+    for(int v : p.graph.crease_ends)
+    {
+      HM_CHECK(std::binary_search(info.pinning_line_ends.begin(), info.pinning_line_ends.end(), v));
+      int surface_edges = 0;
+      for(const HM::Singular_edge& e : p.graph.edges)
+        if(e.surface && (e.vertices[0] == v || e.vertices[1] == v)) ++surface_edges;
+      HM_CHECK_EQ(surface_edges, 1);
+    }
+    if(md.no_flip) HM_CHECK(p.graph.crease_ends.empty());
+    if(md.name == "fandisk") HM_CHECK(!p.graph.crease_ends.empty());
     if(md.name == "box-with-hole" || md.name == "torus")
     {
       // genus 1: the ball-like cut must keep a patch across the handle.  Its facets have an

@@ -116,6 +116,12 @@ struct Singularity_graph
   std::vector<int> nodes;
   std::vector<Singular_polyline> polylines;
   std::vector<Zigzag> zigzags;
+  /// boundary vertices where a convex crease of the field ends: one singular surface edge
+  /// at the vertex, of valence 1, and no other.  No hex mesh has such a vertex (a one-hex
+  /// crease edge whose neighbouring surface edges are smooth goes on through its end; see
+  /// the manual's "Integer-Grid Map"): the map pins cells there.  Fandisk's crease switches
+  /// (where a fading crease's angle crosses 135 degrees) are such ends.
+  std::vector<int> crease_ends;
   std::size_t interior_edge_count = 0, boundary_edge_count = 0, boundary_vertex_count = 0;
   /// sum of the boundary angle defects, in quarter turns (4 chi by Gauss-Bonnet)
   long total_quarter_turns = 0;

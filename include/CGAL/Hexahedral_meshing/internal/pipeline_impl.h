@@ -176,6 +176,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     rep.details.emplace_back("boundary_defect_quarter_turns", double(r.singularities_before.total_quarter_turns));
     rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
     rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
+    rep.details.emplace_back("crease_ends", double(r.singularities_before.crease_ends.size()));
     finish_stage(STAGE_SINGULARITIES, t_sing,
                  std::to_string(sc.singular_edges) + " singular edges (" + std::to_string(sc.admissible) +
                    " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
@@ -213,13 +214,19 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     rep.details.emplace_back("resmoothing_euler_steps", double(corr.resmoothing.euler_steps));
     rep.details.emplace_back("resmoothing_orthonormality_error", corr.resmoothing.orthonormality_error);
     rep.details.emplace_back("surface_folds_after_correction", double(corr.after.fold));
+    rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
     finish_stage(STAGE_CORRECTION, t_corr,
                  std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
                    " compound splits, " + std::to_string(corr.line_lifts) + " line lifts (+" +
                    std::to_string(corr.cells_added) + " cells); now " +
                    std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
                    " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +
-                   " zigzags, " + std::to_string(corr.after.fold) + " surface folds; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
+                   " zigzags, " + std::to_string(corr.after.fold) + " surface folds" +
+                   (r.singularities_after.crease_ends.empty()
+                      ? std::string()
+                      : ", " + std::to_string(r.singularities_after.crease_ends.size()) +
+                          " crease ends (not meshable: the map will fail there)") +
+                   "; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
                    internal::fixed(corr.matched_angle_after_correction, 1) + " -> " +
                    internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
     if(o.stop_after == STAGE_CORRECTION) return r;

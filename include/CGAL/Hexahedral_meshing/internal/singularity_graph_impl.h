@@ -751,6 +751,20 @@ inline Singularity_graph assemble_singularity_graph(const Tetrahedral_mesh& m, c
     }
   }
 
+  // convex crease ends: a vertex with one singular surface edge, of valence 1
+  {
+    std::vector<int> surface_edges(m.points.size(), 0), convex(m.points.size(), 0);
+    for(const Singular_edge& e : g.edges)
+      if(e.surface)
+        for(int v : e.vertices)
+        {
+          ++surface_edges[v];
+          convex[v] += e.admissible && e.valence == 1;
+        }
+    for(std::size_t v = 0; v < surface_edges.size(); ++v)
+      if(surface_edges[v] == 1 && convex[v] == 1) g.crease_ends.push_back(int(v));
+  }
+
   // polylines between nodes
   std::vector<std::vector<int> > incident(m.points.size());
   for(std::size_t i = 0; i < g.edges.size(); ++i)
