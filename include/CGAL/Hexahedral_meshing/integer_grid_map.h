@@ -129,14 +129,13 @@ struct Map_info
   /// is a boundary patch's integer): a lower bound of `degenerate_cells` that only a
   /// different singularity graph can lower
   long pinned_cells = 0;
-  /// the interior singular lines (`Singularity_graph::polylines`) through pinned cells, and
-  /// those of their ends on the surface that are not proper (vertex indices, sorted; proper:
-  /// a smooth vertex with an admissible angle defect, where the axis is normal to the
-  /// surface).  Such a line is straight in
-  /// parameter space with its transverse coordinates fixed; ending on a crease vertex (two
-  /// faces with different axes) or on a smooth vertex without angle defect (axis tangent to
-  /// the surface), one of them is a boundary patch's integer, so the whole line lies in that
-  /// boundary plane in parameter space
+  /// the interior singular lines (`Singularity_graph::polylines`) through pinned cells with
+  /// an end on the surface that is not proper, and those ends (vertex indices, sorted;
+  /// proper: a smooth vertex with an admissible angle defect, where the axis is normal to
+  /// the surface).  Such a line is straight in parameter space with its transverse
+  /// coordinates fixed; ending on a crease vertex (two faces with different axes) or on a
+  /// smooth vertex without angle defect (axis tangent to the surface), one of them is a
+  /// boundary patch's integer, so the whole line lies in that boundary plane
   long pinning_lines = 0;
   std::vector<int> pinning_line_ends;
   /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before

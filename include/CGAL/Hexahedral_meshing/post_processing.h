@@ -24,15 +24,16 @@ struct Post_processing_options
   bool snap = true;
   /// sweeps of the smoothing of interior vertices (0: none)
   int smoothing_iterations = 20;
-  /// sweeps of the pattern search that follows (0: none): each interior or face vertex tries
+  /// sweeps of the pattern search that follows (0: none): each vertex but the corners tries
   /// six axis steps (a tenth of its mean edge length, halved when none is taken) and takes
   /// the best that raises the smallest scaled Jacobian of its hexes, or, inside, keeps it
   /// and raises their sum.  Measured at hex size 0.05, minimum / mean scaled Jacobian before
   /// (Laplacian moves for the minimum only) and after (sum rule and search): the torus 0.665 / 0.840 -> 0.820 / 0.852, sphere 0.685 / 0.922 -> 0.764 / 0.934, cylinder
-  /// 0.774 / 0.956 -> 0.863 / 0.969 (0.4 s for its 1116 hexes)
+  /// 0.774 / 0.956 -> 0.863 / 0.970 (0.5 s for its 1116 hexes)
   int optimization_sweeps = 60;
-  /// let the pattern search move face vertices too (within the surface, for the minimum only)
-  bool optimize_face_vertices = true;
+  /// let the pattern search move boundary vertices too, for the minimum only: face vertices
+  /// within the surface, feature-curve vertices along the curves (corners stay)
+  bool optimize_boundary_vertices = true;
 };
 
 /// \ingroup PkgHexahedralMeshingRef

@@ -662,10 +662,14 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
         bool through = false;
         for(int v : pl.vertices) through = through || in_pinned[v];
         if(!through) continue;
-        ++info.pinning_lines;
+        bool improper = false;
         for(int v : {pl.vertices.front(), pl.vertices.back()})
           if(on_boundary[v] && !proper[v])
+          {
             info.pinning_line_ends.push_back(v);
+            improper = true;
+          }
+        info.pinning_lines += improper; // a line with proper ends only is not in a boundary plane
       }
       std::sort(info.pinning_line_ends.begin(), info.pinning_line_ends.end());
       info.pinning_line_ends.erase(std::unique(info.pinning_line_ends.begin(), info.pinning_line_ends.end()),
@@ -675,8 +679,9 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // a line in a boundary plane with cells between it and the surface: those are flat, and
   // the other cells around the line must make its whole turn (270 or 450 degrees) from that
   // plane, which has flipped cells on every map measured (fandisk: 24 to 516 over the hex
-  // sizes, tet sizes and feature angles tried, with the repairs).  Unless asked, the repairs below (stiffening, integer search, untangling:
-  // 96% of the failing map's time on fandisk) are skipped and the rounded map is the result.
+  // sizes, tet sizes and feature angles tried, with the repairs).  Unless asked, the repairs
+  // below (stiffening, integer search, untangling: 96% of the failing map's time on
+  // fandisk) are skipped and the rounded map is the result.
   // Pinned cells without such a line (a tet with its four corners on one patch) are flat
   // but need not flip anything: the repairs run (the torus has 3, and maps)
   const bool repairs = info.pinning_lines == 0 || options.repair_when_pinned;

@@ -226,17 +226,18 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
       if(!neighbours[v].empty()) step[v] = 0.1 * l / double(neighbours[v].size());
     }
     const std::vector<double> step0 = step;
-    // a vertex is looked at again only if it or a neighbour moved in the last sweep
-    std::vector<char> active(nv, 1), next(nv, 0);
     for(int sweep = 0; sweep < o.optimization_sweeps; ++sweep)
     {
       long moves = 0, movable = 0;
-      std::fill(next.begin(), next.end(), 0);
       for(std::size_t v = 0; v < nv; ++v)
       {
-        if(neighbours[v].empty() || step[v] <= 0 || !active[v]) continue;
-        const bool on_face = boundary[v] && ways[v] == 1 && !tris.empty() && o.optimize_face_vertices;
-        if(boundary[v] && !on_face) continue;
+        if(neighbours[v].empty() || step[v] <= 0) continue;
+        // face vertices slide within the surface, feature-curve vertices along the curves
+        // (corners stay), both for the minimum only
+        const bool on_face = boundary[v] && ways[v] == 1 && !tris.empty() && o.optimize_boundary_vertices;
+        const bool on_curve = boundary[v] && ways[v] == 2 && !segs.empty() && o.optimize_boundary_vertices;
+        const bool on_surface = on_face || on_curve;
+        if(boundary[v] && !on_surface) continue;
         ++movable;
         const Point_3 old = h.points[v];
         double q0, s0;
@@ -248,27 +249,22 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
           const double t = (d % 2 ? -1. : 1.) * step[v];
           Point_3 c(old.x() + (d / 2 == 0 ? t : 0.), old.y() + (d / 2 == 1 ? t : 0.), old.z() + (d / 2 == 2 ? t : 0.));
           if(on_face) c = ttree.closest_point(c);
+          if(on_curve) c = stree.closest_point(c);
           h.points[v] = c;
           double q1, s1;
           local_quality(h, hexes_of[v], q1, s1);
           // a face vertex moves only for the minimum: sliding it for the sum spreads the
           // quads' chords over the curvature (torus at hex size 0.018: Hausdorff 1.94e-3 ->
           // 2.02e-3 with sum moves, for +0.0004 in the mean)
-          if(q1 > bq + 1e-12 || (!on_face && q1 >= bq && s1 > bs + 1e-9)) { best = c; bq = q1; bs = s1; }
+          if(q1 > bq + 1e-12 || (!on_surface && q1 >= bq && s1 > bs + 1e-9)) { best = c; bq = q1; bs = s1; }
         }
         h.points[v] = best;
-        next[v] = 1; // with a halved step if it did not move
         if(best == old) step[v] *= 0.5;
-        else
-        {
-          ++moves;
-          for(int u : neighbours[v]) next[u] = 1;
-        }
+        else ++moves;
         if(step[v] < 1e-2 * step0[v]) step[v] = 0; // converged (finer steps gain < 1e-3 in the mean)
       }
       info.smoothing_moves += moves;
       if(movable == 0) break;
-      active.swap(next);
     }
   }
   info.sj_min_after = nh ? min_scaled_jacobian(h, all) : 0;
