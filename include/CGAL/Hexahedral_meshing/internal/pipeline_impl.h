@@ -182,8 +182,11 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
                    " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
                    std::to_string(sc.zigzag_inner) + " inner + " + std::to_string(sc.zigzag_surface) +
                    " surface, " + std::to_string(r.singularities_before.boundary_vertices.size()) +
-                   " singular boundary vertices, max matched angle " +
-                   internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
+                   " singular boundary vertices" +
+                   (r.singularities_before.crease_ends.empty()
+                      ? std::string()
+                      : ", " + std::to_string(r.singularities_before.crease_ends.size()) + " crease ends") +
+                   ", max matched angle " + internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
     if(o.stop_after == STAGE_SINGULARITIES) return r;
 
     // ---- correction: zigzag removal, compound split, re-smoothing
