@@ -155,8 +155,8 @@ static void test_cylinder()
   HM_CHECK(HM::check_hex_mesh(optimised).valid);
   HM_CHECK(q1.sj_min > q0.sj_min + 0.02); // measured 0.794 -> 0.863
   HM_CHECK(q1.sj_min >= pi1.sj_min_before - 1e-12);
-  HM_CHECK(q1.sj_mean > q0.sj_mean);       // measured 0.9656 -> 0.9693
-  HM_CHECK(q1.hausdorff_rel <= q0.hausdorff_rel * 1.05); // face vertices stay on the surface
+  HM_CHECK(q1.sj_mean > q0.sj_mean);       // measured 0.9656 -> 0.9697
+  HM_CHECK(q1.hausdorff_rel <= q0.hausdorff_rel * 1.05); // boundary vertices stay on the surface (3.16e-3 -> 2.97e-3)
   HM_CHECK(again.points == optimised.points);
 }
 

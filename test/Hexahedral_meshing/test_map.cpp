@@ -441,20 +441,6 @@ static void test_pinned_cells()
   for(int v : info.pinning_line_ends) HM_CHECK_EQ(m.points[v].x(), 0.);
   HM_CHECK_EQ(info.stiffening_rounds + info.local_stiffening_rounds + info.integer_search_moves, 0L);
   HM_CHECK_EQ(info.untangling_iterations, 0L);
-  {
-    // asked for, the repairs run (here they have flipped cells to work on) and still
-    // leave the pinned cells flat
-    HM::Map_options forced;
-    forced.hex_size = 1.;
-    forced.repair_when_pinned = true;
-    HM::Map_info fi;
-    HM::compute_integer_grid_map(m, g, forced, &fi);
-    std::cout << "pinned line, repairs forced: " << fi.degenerate_cells << " degenerate, " << fi.flipped_cells
-              << " flipped, " << fi.untangling_iterations << " untangling iterations" << std::endl;
-    HM_CHECK_EQ(fi.pinned_cells, info.pinned_cells);
-    HM_CHECK(fi.degenerate_cells >= fi.pinned_cells);
-    if(info.flipped_cells > 0) HM_CHECK(fi.local_stiffening_rounds + fi.stiffening_rounds > 0);
-  }
   // the tet (0,0,1) (0,0,2) (0,1,2) (1,1,2): one coordinate equal on its four corners
   std::array<int, 4> t = {{vertex(0, 0, 1), vertex(0, 0, 2), vertex(0, 1, 2), vertex(1, 1, 2)}};
   std::sort(t.begin(), t.end());
@@ -544,6 +530,25 @@ static void test_feature_angle()
     std::cout << "fandisk 0.03, feature angle " << angle[k] << ": " << p.mesh.feature_edges.size()
               << " feature edges, flipped " << mi.flipped_cells << ", pinned " << mi.pinned_cells << std::endl;
     check_exact(p.mesh, p.graph, map, "fandisk feature angle");
+    if(k == 0)
+    {
+      // lines pin cells here: by default the repairs are skipped (none of their rounds or
+      // iterations), forced they run, and they do not give a map without flipped cells
+      HM_CHECK(mi.pinning_lines > 0);
+      HM_CHECK(mi.local_stiffening_rounds + mi.stiffening_rounds > 0);
+      HM_CHECK(mi.flipped_cells > 0);
+      HM::Map_options fast = mo;
+      fast.repair_when_pinned = false;
+      HM::Map_info fi;
+      HM::compute_integer_grid_map(p.mesh, p.graph, fast, &fi);
+      std::cout << "fandisk 0.03, repairs skipped: flipped " << fi.flipped_cells << " (with them " << mi.flipped_cells
+                << "), " << fi.seconds << " s instead of " << mi.seconds << " s" << std::endl;
+      HM_CHECK_EQ(fi.stiffening_rounds + fi.local_stiffening_rounds + fi.integer_search_moves, 0L);
+      HM_CHECK_EQ(fi.untangling_iterations, 0L);
+      HM_CHECK_EQ(fi.pinned_cells, mi.pinned_cells);
+      HM_CHECK_EQ(fi.pinning_lines, mi.pinning_lines);
+      HM_CHECK(fi.flipped_cells >= mi.flipped_cells);
+    }
   }
   HM_CHECK(2 * flipped[0] < flipped[1]);
 }

@@ -3,8 +3,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Stage 6 (paper §7; DESIGN.md §9): the extracted hexes are snapped to the input surface
-// and its feature curves, then interior and face vertices are smoothed and optimised where
-// that raises the scaled Jacobians around them.  (The paper used Mesquite, not available here.)
+// and its feature curves, then the vertices (interior, on faces, on feature curves) are
+// smoothed and optimised where that raises the scaled Jacobians around them.  (The paper
+// used Mesquite, not available here.)
 #ifndef CGAL_HEXAHEDRAL_MESHING_POST_PROCESSING_H
 #define CGAL_HEXAHEDRAL_MESHING_POST_PROCESSING_H
 
@@ -28,7 +29,8 @@ struct Post_processing_options
   /// six axis steps (a tenth of its mean edge length, halved when none is taken) and takes
   /// the best that raises the smallest scaled Jacobian of its hexes, or, inside, keeps it
   /// and raises their sum.  Measured at hex size 0.05, minimum / mean scaled Jacobian before
-  /// (Laplacian moves for the minimum only) and after (sum rule and search): the torus 0.665 / 0.840 -> 0.820 / 0.852, sphere 0.685 / 0.922 -> 0.764 / 0.934, cylinder
+  /// (Laplacian moves for the minimum only) and after (sum rule and search): the torus
+  /// 0.665 / 0.840 -> 0.820 / 0.852, sphere 0.685 / 0.922 -> 0.764 / 0.934, cylinder
   /// 0.774 / 0.956 -> 0.863 / 0.970 (0.5 s for its 1116 hexes)
   int optimization_sweeps = 60;
   /// let the pattern search move boundary vertices too, for the minimum only: face vertices
@@ -56,8 +58,8 @@ struct Post_processing_info
 /// each interior vertex moves toward the mean of its neighbours (a face vertex within the
 /// surface), a move being kept if it raises the smallest scaled Jacobian of its hexes, or
 /// keeps it and raises their sum; then a pattern search on that rule
-/// (`Post_processing_options::optimization_sweeps`).  The smallest scaled Jacobian of the
-/// mesh never goes down.  Deterministic.
+/// (`Post_processing_options::optimization_sweeps`).  Neither lowers the smallest scaled
+/// Jacobian of the mesh.  Deterministic.
 CGAL_HM_INLINE void post_process(Hex_mesh& hexes, const Tetrahedral_mesh& tets, const Triangle_soup& surface,
                                  const Post_processing_options& options = Post_processing_options(),
                                  Post_processing_info* info = nullptr);

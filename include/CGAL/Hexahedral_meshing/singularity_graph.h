@@ -154,6 +154,12 @@ namespace internal {
 CGAL_HM_INLINE bool is_zigzag(const Tetrahedral_mesh& mesh, int p, int x, int q, int c, bool surface_px, bool surface_xq);
 // the type and classification of edge a -> b (a < b) from a cell c containing it; returns
 // true if the edge is singular (and fills e); `boundary` tells whether it is a surface edge
+// per vertex: whether an interior singular line may end there -- a smooth boundary vertex
+// (on no feature edge) with an admissible angle defect, where the line's axis is normal to
+// the surface.  At other boundary vertices its axis is tangent to a boundary facet, which
+// puts the whole line in that facet's integer plane (the correction's lifts and the map's
+// pinning lines use this rule)
+CGAL_HM_INLINE std::vector<char> proper_line_ends(const Tetrahedral_mesh& mesh, const Singularity_graph& graph);
 CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& mesh, int a, int b, int c, Singular_edge& e,
                                   bool* boundary = nullptr);
 

@@ -650,12 +650,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     if(info.pinned_cells > 0)
     {
       const std::vector<char> on_boundary = boundary_vertex_flags(m);
-      // proper ends: smooth boundary vertices with an admissible angle defect, where a
-      // line's axis is normal to the surface (the lines' rule in the correction's lifts)
-      std::vector<char> proper(m.number_of_vertices(), 0), on_feature(m.number_of_vertices(), 0);
-      for(const auto& f : m.feature_edges) on_feature[f[0]] = on_feature[f[1]] = 1;
-      for(const Singular_vertex& v : graph.boundary_vertices)
-        proper[v.vertex] = v.admissible() && !on_feature[v.vertex];
+      const std::vector<char> proper = proper_line_ends(m, graph);
       for(const Singular_polyline& pl : graph.polylines)
       {
         if(pl.surface || pl.vertices.empty()) continue;

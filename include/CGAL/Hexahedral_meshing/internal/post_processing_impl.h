@@ -24,24 +24,27 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
 
-inline double min_scaled_jacobian(const Hex_mesh& h, const std::vector<int>& hexes)
-{
-  double q = std::numeric_limits<double>::infinity();
-  for(int i : hexes) q = (std::min)(q, scaled_jacobian(h.corners(std::size_t(i))));
-  return q;
-}
-
 // the smallest and the sum of the scaled Jacobians of some hexes
-inline void local_quality(const Hex_mesh& h, const std::vector<int>& hexes, double& q, double& sum)
+struct Local_quality
 {
-  q = std::numeric_limits<double>::infinity();
-  sum = 0;
+  double min = std::numeric_limits<double>::infinity(), sum = 0;
+  // the rule of every move: a higher minimum, or the same and (if `sum_counts`) a higher sum
+  bool better_than(const Local_quality& o, bool sum_counts) const
+  {
+    return min > o.min + 1e-12 || (sum_counts && min >= o.min && sum > o.sum + 1e-9);
+  }
+};
+
+inline Local_quality local_quality(const Hex_mesh& h, const std::vector<int>& hexes)
+{
+  Local_quality q;
   for(int i : hexes)
   {
     const double sj = scaled_jacobian(h.corners(std::size_t(i)));
-    q = (std::min)(q, sj);
-    sum += sj;
+    q.min = (std::min)(q.min, sj);
+    q.sum += sj;
   }
+  return q;
 }
 
 } // namespace internal
@@ -57,7 +60,7 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
     for(int v : h.hexes[i]) hexes_of[v].push_back(int(i));
   std::vector<int> all(nh);
   for(std::size_t i = 0; i < nh; ++i) all[i] = int(i);
-  info.sj_min_before = nh ? min_scaled_jacobian(h, all) : 0;
+  info.sj_min_before = nh ? local_quality(h, all).min : 0;
 
   // boundary quads: the faces in one hex; their outward normals at their vertices
   // quad (sorted vertices) -> (hex, face) of its last occurrence and its number of hexes
@@ -197,15 +200,12 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
       const Point_3 old = h.points[v];
       Point_3 target(x / k, y / k, z / k);
       if(on_face) target = ttree.closest_point(target);
-      double q0, s0;
-      local_quality(h, hexes_of[v], q0, s0);
+      const Local_quality q0 = local_quality(h, hexes_of[v]);
       for(double t : {1.0, 0.5, 0.25})
       {
         h.points[v] = old + t * (target - old);
         if(on_face && t != 1.0) h.points[v] = ttree.closest_point(h.points[v]);
-        double q1, s1;
-        local_quality(h, hexes_of[v], q1, s1);
-        if(q1 > q0 + 1e-12 || (q1 >= q0 && s1 > s0 + 1e-9)) { ++moves; break; }
+        if(local_quality(h, hexes_of[v]).better_than(q0, true)) { ++moves; break; }
         h.points[v] = old;
       }
     }
@@ -215,7 +215,8 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
   // then a pattern search per vertex on the same rule (raise the local minimum, or keep
   // it and raise the local sum): the mean of the neighbours is a good move for a regular
   // vertex only, around a singular one the best position is elsewhere.  Steps of a tenth
-  // of the vertex's mean edge length, halved when a sweep moves little
+  // of the vertex's mean edge length, halved each time none of the six is better, until a
+  // hundredth of that
   if(o.optimization_sweeps > 0)
   {
     std::vector<double> step(nv, 0.);
@@ -240,10 +241,8 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
         if(boundary[v] && !on_surface) continue;
         ++movable;
         const Point_3 old = h.points[v];
-        double q0, s0;
-        local_quality(h, hexes_of[v], q0, s0);
         Point_3 best = old;
-        double bq = q0, bs = s0;
+        Local_quality bq = local_quality(h, hexes_of[v]);
         for(int d = 0; d < 6; ++d)
         {
           const double t = (d % 2 ? -1. : 1.) * step[v];
@@ -251,23 +250,28 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
           if(on_face) c = ttree.closest_point(c);
           if(on_curve) c = stree.closest_point(c);
           h.points[v] = c;
-          double q1, s1;
-          local_quality(h, hexes_of[v], q1, s1);
-          // a face vertex moves only for the minimum: sliding it for the sum spreads the
-          // quads' chords over the curvature (torus at hex size 0.018: Hausdorff 1.94e-3 ->
-          // 2.02e-3 with sum moves, for +0.0004 in the mean)
-          if(q1 > bq + 1e-12 || (!on_surface && q1 >= bq && s1 > bs + 1e-9)) { best = c; bq = q1; bs = s1; }
+          // a boundary vertex moves only for the minimum: sliding face vertices for the sum
+          // spread the quads' chords over the curvature (torus at hex size 0.018: Hausdorff
+          // 1.93e-3 -> 2.02e-3, over the goal, for +0.0004 in the mean)
+          const Local_quality q1 = local_quality(h, hexes_of[v]);
+          if(q1.better_than(bq, !on_surface))
+          {
+            best = c;
+            bq = q1;
+          }
         }
         h.points[v] = best;
         if(best == old) step[v] *= 0.5;
         else ++moves;
-        if(step[v] < 1e-2 * step0[v]) step[v] = 0; // converged (finer steps gain < 1e-3 in the mean)
+        // converged; going on to a thousandth raised the means measured by at most 0.0011
+        // (sphere 0.9347 -> 0.9358) for 35% more time
+        if(step[v] < 1e-2 * step0[v]) step[v] = 0;
       }
       info.smoothing_moves += moves;
       if(movable == 0) break;
     }
   }
-  info.sj_min_after = nh ? min_scaled_jacobian(h, all) : 0;
+  info.sj_min_after = nh ? local_quality(h, all).min : 0;
   if(info_out) *info_out = info;
 }
 

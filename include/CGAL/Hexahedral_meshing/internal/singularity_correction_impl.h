@@ -293,7 +293,6 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
     const std::vector<char> boundary = boundary_vertex_flags(m);
     std::vector<char> keep(m.number_of_vertices(), 0); // feature and singular boundary vertices
     for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
-    std::vector<char> on_feature = keep;
     for(int v : m.feature_corners) keep[v] = 1;
     for(const Singular_vertex& v : g.boundary_vertices) keep[v.vertex] = 1;
     std::map<int, std::vector<int> > incident;
@@ -315,8 +314,7 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
       ++degree[e.vertices[0]];
       ++degree[e.vertices[1]];
     }
-    std::vector<char> proper(m.number_of_vertices(), 0);
-    for(const Singular_vertex& v : g.boundary_vertices) proper[v.vertex] = v.admissible() && !on_feature[v.vertex];
+    const std::vector<char> proper = proper_line_ends(m, g);
     std::set<int> improper_lines;
     for(const auto& d : degree)
       if(d.second == 1 && !proper[d.first]) improper_lines.insert(find(d.first));

@@ -244,6 +244,14 @@ inline double cell_dihedral_at_edge(const Tetrahedral_mesh& m, int c, int a, int
 
 // The type and classification of edge a -> b (a < b), from any cell c containing it.
 // Returns true if the edge is singular (and fills e).
+CGAL_HM_INLINE std::vector<char> proper_line_ends(const Tetrahedral_mesh& m, const Singularity_graph& g)
+{
+  std::vector<char> on_feature(m.number_of_vertices(), 0), proper(m.number_of_vertices(), 0);
+  for(const auto& f : m.feature_edges) on_feature[f[0]] = on_feature[f[1]] = 1;
+  for(const Singular_vertex& v : g.boundary_vertices) proper[v.vertex] = v.admissible() && !on_feature[v.vertex];
+  return proper;
+}
+
 CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& m, int a, int b, int c, Singular_edge& e, bool* boundary)
 {
   Edge_ring r;
