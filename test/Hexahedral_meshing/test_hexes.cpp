@@ -122,7 +122,7 @@ static void test_box_with_hole_and_order()
 }
 
 // the cylinder: four valence-3 singular lines; the whole pipeline gives a valid hex mesh
-// (the Hausdorff distance is printed: the rims are not met within 2e-3 yet)
+// (at hex size 0.05 the rims are not met within 2e-3; main() checks hex size 0.035)
 static void test_cylinder()
 {
   HM::Pipeline_options o;
@@ -164,7 +164,8 @@ static void test_cylinder()
 // a valence-3 loop in its field without diffusion) and the sphere.  Both gave thousands of
 // flipped map cells before the field's diffusion steps; now a valid mesh whose hex count
 // is the parameter volume
-static void check_curved(const std::string& input, double tet_size, long euler, double hex_size = HM::Pipeline_options().hex_size)
+static void check_curved(const std::string& input, double tet_size, long euler, double hex_size = HM::Pipeline_options().hex_size,
+                         double max_hausdorff = 0)
 {
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = tet_size;
@@ -179,6 +180,9 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
   HM_CHECK_EQ(chk.euler_characteristic, euler);
   HM_CHECK(r.report.quality && r.report.quality->sj_min > 0);
   HM_CHECK(std::abs(double(r.hexes.hexes.size()) - r.map_info.parameter_volume) <= 0.1 * r.map_info.parameter_volume);
+  // the distance goal of the issue (2e-3 of the diagonal), where the hexes are fine enough
+  // for the curvature
+  if(max_hausdorff > 0) HM_CHECK(r.report.quality->hausdorff_rel <= max_hausdorff);
   std::cout << input << ": " << r.tets.number_of_cells() << " tets, " << r.hexes.hexes.size() << " hexes, SJ min "
             << r.report.quality->sj_min << " mean " << r.report.quality->sj_mean << ", Hausdorff "
             << r.report.quality->hausdorff_rel << std::endl;
@@ -193,6 +197,10 @@ int main()
   // 128k tets, 10727 hexes: the extraction's walks used to go round a singular line there
   // and collapse two hexes (a cavity, 8 inverted neighbours); they follow the segment now
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.015, 2, 0.02);
+  // fine enough for the 2e-3 distance goal (measured 1.60e-3 and 1.93e-3; at hex size 0.05
+  // the chords of the rims and of the tube are 2.97e-3 and 14e-3 off)
+  check_curved("shape:cylinder", HM::Tetrahedralization_options().tet_size, 2, 0.035, 2e-3);
+  check_curved("shape:torus", 0.015, 0, 0.018, 2e-3);
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();
