@@ -39,6 +39,15 @@ MODELS = [("cube", "shape:cube", []), ("box-with-hole", "shape:box-with-hole", [
           ("fandisk", os.path.join(ROOT, "data", "fandisk.off"), []),
           ("elk", os.path.join(ROOT, "data", "elk.off"), ["--repair"])]
 STAGES = ["tets", "field", "singularities", "correction", "map", "hexes"]
+# the paper's Table 2 (tets, map minutes) and scaled Jacobians (min, mean) as issue 6 quotes them;
+# tet sizes chosen here to reach its tet counts
+PAPER_RUNS = [("torus", "shape:torus", [], 0.019, dict(tets=30000, map_min=0.5)),
+              ("sphere", os.path.join(ROOT, "data", "sphere.off"), [], 0.0175, dict(tets=80000, map_min=1.5, sj=(0.757, 0.976))),
+              ("elk", os.path.join(ROOT, "data", "elk.off"), ["--repair"], 0.011,
+               dict(tets=123000, map_min=1.1, sj=(0.282, 0.936))),
+              ("fandisk", os.path.join(ROOT, "data", "fandisk.off"), [], 0.0088, dict(tets=301000, map_min=5, sj=(0.01, 0.943)))]
+# hex sizes fine enough for the 2e-3 distance goal (the manual, post-processing)
+PAPER_FINE = {"torus": [0.018], "sphere": [0.02]}
 GMSH_GEO = """Merge "{tets}";
 Mesh.SubdivisionAlgorithm = 2;   // all hexahedra: each tet into 4
 Mesh.SecondOrderLinear = {linear};      // 1: new nodes on straight edges; 0: on gmsh's curved boundary
@@ -248,6 +257,23 @@ def main():
                                 note=failure(rep), details=d))
             print("fandisk scaling %g: %d tets, %.1f s, %.0f MiB" % (s, rep["tets"], secs, mib), flush=True)
 
+    # ---- 4. beside the paper's Table 2: its tet counts, the default hex size and a finer one
+    paper_rows = []
+    if not a.quick:
+        for name, model, extra, tet_size, paper in PAPER_RUNS:
+            for hex_size in ([0.05] + [h for h in PAPER_FINE.get(name, [])]):
+                pre = os.path.join(work, "paper_%s_%g" % (name, hex_size))
+                code, secs, mib, _ = run_timed([hexmesh, model, "-o", pre, "--tet-size", str(tet_size),
+                                                "--hex-size", str(hex_size), "--quiet"] + extra, work)
+                rep = load(pre + ".report.json")
+                row = dict(model=name, tet_size=tet_size, hex_size=hex_size, tets=rep["tets"], total=secs, mib=mib,
+                           stages=stage_seconds(rep), note=failure(rep), paper=paper)
+                if code == 0:
+                    row.update(q=quality(hexquality, pre + ".hex.vtk"), hausdorff=rep["quality"]["hausdorff_rel"])
+                paper_rows.append(row)
+                print("paper %s hex %g: %d tets, %.1f s, %s" % (name, hex_size, rep["tets"], secs,
+                                                                row["note"] or "valid"), flush=True)
+
     # ---- plots
     import matplotlib
     matplotlib.use("Agg")
@@ -392,6 +418,43 @@ def main():
                      big["tets"], d.get("field_linear_seconds", 0), d.get("field_smoothing_seconds", 0),
                      d.get("correction_fix_seconds", 0), d.get("correction_resmoothing_seconds", 0),
                      d.get("map_factor_seconds", 0), d.get("map_rounding_seconds", 0)))
+    if paper_rows:
+        L.append("## 4. Beside the paper (Jiang et al. 2014, Table 2)\n")
+        L.append("`hexmesh MODEL --tet-size S --hex-size H` with S chosen for the paper's tet counts (torus ~30k, "
+                 "sphere ~80k, elk ~123k, fandisk ~301k), at the "
+                 "default hex size 0.05 and, on the curved models, at a finer one (the torus meets the 2e-3 distance "
+                 "goal at hex size 0.018 with tet size 0.015, 1.93e-3 in `test_hexes`; the bundled sphere is a "
+                 "coarse polyhedron whose vertices the quads cut, see the manual).  The paper's figures are those "
+                 "of its Table 2 (map time on its machine) and its scaled Jacobians as quoted in issue 6; Li et al. "
+                 "2012's figures are not stored here.  "
+                 "Distance: Hausdorff distance to the input surface over the bounding-box diagonal.  Goals "
+                 "(issue 6): no inverted hex, SJ min >= 0.3, mean >= 0.95; map >= 30x faster than the paper.\n")
+        L.append("| model | tets | hex size | hexes | SJ min / mean | paper SJ min / mean | dihedral min / max (deg) "
+                 "| edge ratio mean | distance | regular vertices | " + " | ".join("%s s" % st for st in STAGES) +
+                 " | paper map s | peak MiB | result |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|" + "---|" * len(STAGES) + "---|---|---|")
+        for r in paper_rows:
+            q = r.get("q")
+            psj = r["paper"].get("sj")
+            cells = [r["model"], "%d" % r["tets"], "%g" % r["hex_size"], "%d" % q["hexes"] if q else "-",
+                     "%s / %s" % (fmt(q["sj_min"]), fmt(q["sj_mean"])) if q else "-",
+                     "%s / %s" % (fmt(psj[0]), fmt(psj[1])) if psj else "-",
+                     "%.1f / %.1f" % (q["dihedral_min_deg"], q["dihedral_max_deg"]) if q else "-",
+                     "%.2f" % q["edge_ratio_mean"] if q else "-",
+                     "%.2e" % r["hausdorff"] if q else "-",
+                     "%.3f" % q["regular_vertex_fraction"] if q else "-"]
+            cells += [fmt(r["stages"].get(st), 2) for st in STAGES]
+            cells += ["%.0f" % (60 * r["paper"]["map_min"]), "%.0f" % r["mib"], r["note"] or "valid"]
+            L.append("| " + " | ".join(cells) + " |")
+        L.append("")
+        seen = []
+        for r in paper_rows:
+            if r["model"] not in [x["model"] for x in seen] and r["stages"].get("map"):
+                seen.append(r)
+        L.append("Map time against the paper's (same tet counts, other machines): %s." % ", ".join(
+            "%s %.0fx%s" % (r["model"], 60 * r["paper"]["map_min"] / r["stages"]["map"],
+                            "" if r.get("q") else " (failed)") for r in seen))
+        L.append("")
     with open(a.results, "w") as f:
         f.write("\n".join(L) + "\n")
     print("\n".join(L))
