@@ -428,7 +428,7 @@ def main():
                  "of its Table 2 (map time on its machine) and its scaled Jacobians as quoted in issue 6; Li et al. "
                  "2012's figures are not stored here.  "
                  "Distance: Hausdorff distance to the input surface over the bounding-box diagonal.  Goals "
-                 "(issue 6): no inverted hex, SJ min >= 0.3, mean >= 0.95; map >= 30x faster than the paper.\n")
+                 "(issue 6): no inverted hex, SJ min >= 0.3, mean >= 0.95; (issue 5): map >= 30x faster than the paper.\n")
         L.append("| model | tets | hex size | hexes | SJ min / mean | paper SJ min / mean | dihedral min / max (deg) "
                  "| edge ratio mean | distance | regular vertices | " + " | ".join("%s s" % st for st in STAGES) +
                  " | paper map s | peak MiB | result |")
