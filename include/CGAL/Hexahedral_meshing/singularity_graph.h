@@ -60,8 +60,10 @@ struct Singular_edge
   bool compound = false;
   /// surface: a half turn (a fold)
   bool fold = false;
-  /// the hex valence the type implies: 3 or 5 (quarter turns), 2 or 6 (half turns),
-  /// 1 or 3 for convex or concave sharp surface edges; 0 otherwise
+  /// interior edges: the hex valence the type implies, 3 or 5 (quarter turns), 2 or 6 (half
+  /// turns).  Admissible surface edges: the interior dihedral angle in quarter turns,
+  /// rounded (1 convex, 3 concave), a geometric reading: a quarter-turn surface edge between
+  /// 135 and 225 degrees reads 2.  0 otherwise
   int valence = 0;
   /// part of a zigzag
   bool zigzag = false;
@@ -117,7 +119,8 @@ struct Singularity_graph
   std::vector<Singular_polyline> polylines;
   std::vector<Zigzag> zigzags;
   /// boundary vertices where a convex crease of the field ends: one singular surface edge
-  /// at the vertex, of valence 1, and no other.  No hex mesh has such a vertex (a one-hex
+  /// at the vertex, of valence 1 (sharper than 135 degrees: `Singular_edge::valence` is
+  /// geometric, so an end on an edge flatter than that is not listed), and no other.  No hex mesh has such a vertex (a one-hex
   /// crease edge whose neighbouring surface edges are smooth goes on through its end; see
   /// the manual's "Integer-Grid Map"): the map pins cells there.  Fandisk's crease switches
   /// (where a fading crease's angle crosses 135 degrees) are such ends.
@@ -152,14 +155,14 @@ namespace internal {
 // surface edge), is a zigzag: both singular with equal types w.r.t. c, and not an interior
 // edge with a feature edge (DESIGN.md §6.1; the graph's and the relabelling's rule)
 CGAL_HM_INLINE bool is_zigzag(const Tetrahedral_mesh& mesh, int p, int x, int q, int c, bool surface_px, bool surface_xq);
-// the type and classification of edge a -> b (a < b) from a cell c containing it; returns
-// true if the edge is singular (and fills e); `boundary` tells whether it is a surface edge
 // per vertex: whether an interior singular line may end there -- a smooth boundary vertex
 // (on no feature edge) with an admissible angle defect, where the line's axis is normal to
 // the surface.  At other boundary vertices its axis is tangent to a boundary facet, which
 // puts the whole line in that facet's integer plane (the correction's lifts and the map's
 // pinning lines use this rule)
 CGAL_HM_INLINE std::vector<char> proper_line_ends(const Tetrahedral_mesh& mesh, const Singularity_graph& graph);
+// the type and classification of edge a -> b (a < b) from a cell c containing it; returns
+// true if the edge is singular (and fills e); `boundary` tells whether it is a surface edge
 CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& mesh, int a, int b, int c, Singular_edge& e,
                                   bool* boundary = nullptr);
 

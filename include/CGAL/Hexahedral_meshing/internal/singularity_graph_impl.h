@@ -242,8 +242,7 @@ inline double cell_dihedral_at_edge(const Tetrahedral_mesh& m, int c, int a, int
   return CGAL_PI - std::acos((std::max)(-1., (std::min)(1., nx.dot(ny))));
 }
 
-// The type and classification of edge a -> b (a < b), from any cell c containing it.
-// Returns true if the edge is singular (and fills e).
+// Where an interior singular line may end (see the declaration).
 CGAL_HM_INLINE std::vector<char> proper_line_ends(const Tetrahedral_mesh& m, const Singularity_graph& g)
 {
   std::vector<char> on_feature(m.number_of_vertices(), 0), proper(m.number_of_vertices(), 0);
@@ -252,6 +251,8 @@ CGAL_HM_INLINE std::vector<char> proper_line_ends(const Tetrahedral_mesh& m, con
   return proper;
 }
 
+// The type and classification of edge a -> b (a < b), from any cell c containing it.
+// Returns true if the edge is singular (and fills e).
 CGAL_HM_INLINE bool classify_edge(const Tetrahedral_mesh& m, int a, int b, int c, Singular_edge& e, bool* boundary)
 {
   Edge_ring r;
