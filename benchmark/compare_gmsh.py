@@ -455,8 +455,15 @@ def main():
             "%s %.0fx%s" % (r["model"], 60 * r["paper"]["map_min"] / r["stages"]["map"],
                             "" if r.get("q") else " (failed)") for r in seen))
         L.append("")
+    # the corpus section is benchmark/corpus.py's: kept as it is
+    corpus = ""
+    if os.path.exists(a.results):
+        old = open(a.results).read()
+        begin, end = "<!-- corpus table: benchmark/corpus.py writes from here -->", "<!-- corpus table: end -->"
+        if begin in old and end in old:
+            corpus = "\n" + old[old.index(begin):old.index(end) + len(end)] + "\n"
     with open(a.results, "w") as f:
-        f.write("\n".join(L) + "\n")
+        f.write("\n".join(L) + "\n" + corpus)
     print("\n".join(L))
     print("compare_gmsh: wrote %s and %s" % (a.results, a.figures))
     if not a.work:
