@@ -468,7 +468,7 @@ static void test_pinned_cells()
 // surface, which pins them to the boundary plane.  Lifting them off (correction) must lower
 // the cells the constraints make flat; where a lifted line lies one tet layer under the
 // face, the guarded rounding must keep it off the face's integer and be kept only if it
-// does better than the plain rounding.
+// collapses fewer cells than the plain rounding.
 static void test_lifted_lines_and_guards()
 {
   const HM::Triangle_soup fandisk = HM::IO::read_surface(data_dir + "/fandisk.off");
@@ -494,8 +494,17 @@ static void test_lifted_lines_and_guards()
               << guarded.flipped_cells << " degenerate " << guarded.degenerate_cells << ", without guards "
               << plain.flipped_cells << " / " << plain.degenerate_cells << std::endl;
     HM_CHECK_EQ(guarded.pinned_cells, plain.pinned_cells); // the guards act on the rounding only
-    HM_CHECK(guarded.flipped_cells < plain.flipped_cells ||
-             (guarded.flipped_cells == plain.flipped_cells && guarded.degenerate_cells <= plain.degenerate_cells));
+    // the guarded rounding is kept only if it collapses fewer cells for good, or as many and
+    // flips fewer; otherwise the map is the plain one
+    if(guarded.guarded_roundings > 0)
+      HM_CHECK(guarded.collapsed_cells_guarded < guarded.collapsed_cells_plain ||
+               (guarded.collapsed_cells_guarded == guarded.collapsed_cells_plain &&
+                guarded.flipped_cells <= plain.flipped_cells));
+    else
+    {
+      HM_CHECK_EQ(guarded.flipped_cells, plain.flipped_cells);
+      HM_CHECK_EQ(guarded.degenerate_cells, plain.degenerate_cells);
+    }
     if(lift)
     {
       // the lifted lines lie one tet layer under a face: guards exist and were used
@@ -625,8 +634,32 @@ static void test_local_stiffening()
   check_exact(p.mesh, p.graph, map, "sphere stiffened");
 }
 
+// The U-shaped corpus model has a singular line under half a hex from a boundary face in
+// its continuous map: rounding that line onto the face's integer flattens the cells between
+// them and flips the ones around the line, which nothing after the rounding can undo.  The
+// rounding kept must collapse no cell for good, and the map must then be valid.
+static void test_rounding_without_collapse()
+{
+  Prepared p = prepare(HM::IO::read_surface(data_dir + "/corpus/u.off"), 0.03);
+  HM::Map_info info;
+  const double h = 0.05 * p.mesh.bbox_diagonal();
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+  std::cout << "u: continuous map flipped " << info.flipped_cells_continuous << ", collapsed after the plain rounding "
+            << info.collapsed_cells_plain << ", after the guarded one " << info.collapsed_cells_guarded
+            << "; flipped " << info.flipped_cells << ", degenerate " << info.degenerate_cells << std::endl;
+  HM_CHECK_EQ(info.pinned_cells, 0L);
+  HM_CHECK_EQ(info.flipped_cells_continuous, 0L);
+  HM_CHECK(info.separation_guards > 0);
+  HM_CHECK_EQ(std::min(info.collapsed_cells_plain, info.collapsed_cells_guarded), 0L);
+  HM_CHECK_EQ(info.flipped_cells, 0L);
+  check_exact(p.mesh, p.graph, map, "u");
+  const HM::Map_check chk = HM::check_integer_grid_map(p.mesh, p.graph, map);
+  HM_CHECK_EQ(chk.flipped_cells, 0L);
+}
+
 int main()
 {
+  test_rounding_without_collapse();
   test_local_stiffening();
   test_separation();
   test_feature_angle();

@@ -56,6 +56,10 @@ struct Map_options
   /// the integers kept; the result is kept if fewer cells are flipped (0: none).  Above
   /// 10k cells the budget shrinks to 3e7 / cells iterations (about 10 s on one core)
   int untangling_iterations = 3000;
+  /// untangle the continuous map (integers still free) when it has flipped cells, with the
+  /// same barrier energy and budget as `untangling_iterations`; every constraint is kept
+  /// exactly (the untangler moves the reduced variables of the elimination)
+  bool untangle_continuous = true;
   /// run the three repairs above even when singular lines pin cells flat
   /// (`Map_info::pinning_lines`), which leaves cells flipped whatever they do; by default
   /// they are skipped then (on fandisk they took 96% of the failing map's time)
@@ -117,6 +121,10 @@ struct Map_info
   /// separation guards (`Map_options::separation_guards`), and the roundings they moved
   /// off the nearest integer if the guarded rounding was kept (0 if the plain one was better)
   long separation_guards = 0, guarded_roundings = 0;
+  /// degenerate cells that no continuous variable can give volume again (along one axis
+  /// their corners depend on integers alone and take one value), after the plain and after
+  /// the guarded rounding (0 and 0 if the guards changed nothing)
+  long collapsed_cells_plain = 0, collapsed_cells_guarded = 0;
   /// integer steps kept by the search after stiffening (`Map_options::integer_search_passes`)
   long integer_search_moves = 0;
   /// L-BFGS iterations of the untangling and the flipped cells it repaired
@@ -124,6 +132,16 @@ struct Map_info
   /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
   /// exact predicate on the final parameters
   long flipped_cells = 0, degenerate_cells = 0;
+  /// the same for the continuous minimiser (integers free, before rounding), and for that
+  /// map once untangled (`Map_options::untangle_continuous`; the continuous counts if it
+  /// did not run)
+  long flipped_cells_continuous = 0, degenerate_cells_continuous = 0;
+  long flipped_cells_untangled = 0, degenerate_cells_untangled = 0;
+  /// the smallest determinant of J_t (F_t^T / h)^-1 (1 for a cell exactly as the frames
+  /// ask) over the cells that can change volume, of the continuous map before and after
+  /// its untangling, and the untangling's L-BFGS iterations (0 if it did not run)
+  double continuous_min_det = 0, untangled_min_det = 0;
+  long continuous_untangling_iterations = 0;
   /// cells the constraints alone make flat (one coordinate with the same expression in the
   /// free variables on all four corners, e.g. a singular line whose transverse coordinate
   /// is a boundary patch's integer): a lower bound of `degenerate_cells` that only a
@@ -149,6 +167,7 @@ struct Map_info
   double seconds_assembly = 0;
   double seconds_cut = 0, seconds_elimination = 0, seconds_factor = 0, seconds_rounding = 0,
          seconds_stiffening = 0, seconds_integer_search = 0, seconds_untangling = 0, seconds = 0;
+  double seconds_continuous_untangling = 0;
   std::string solver;
 };
 

@@ -58,10 +58,13 @@ inline Eigen::VectorXd solve_continuous_map(const Map_energy& E, Sparse_cholesky
   return chol.solve(rhs);
 }
 
-// greedy rounding, plain and with separation guards; the better of the two maps is kept
-// (fewer flipped cells, then fewer degenerate ones; the plain one on ties): the guards are
-// a heuristic, and where the geometry leaves no room for a unit of separation they distort
-// more than they save.  `best` receives the rounded map, `z` its integers
+// greedy rounding, plain and with separation guards; the better of the two maps is kept:
+// fewer collapsed cells (`count_collapsed_cells()`: those no repair can undo), then fewer
+// flipped cells, then fewer degenerate ones, the plain one on ties.  A rounding that puts a
+// singular line on a boundary plane flips the cells around the line whatever follows, while
+// the guarded one's flips may still be repaired (stiffening, untangling); where the geometry
+// leaves no room for a unit of separation the guards distort more than they save.  `best`
+// receives the rounded map, `z` its integers
 inline void round_map(const Map_energy& E, const Integer_solutions& solutions, const Map_options& options,
                       const Eigen::VectorXd& y0, std::vector<double>& z, Map_candidate& best, Map_info& info)
 {
@@ -84,7 +87,12 @@ inline void round_map(const Map_energy& E, const Integer_solutions& solutions, c
   Map_candidate guarded;
   guarded.y = solutions.solution_for(z_guarded);
   assess_map(E, guarded);
-  if(guarded.better_than(best))
+  const long collapsed = count_collapsed_cells(X, best.par), guarded_collapsed = count_collapsed_cells(X, guarded.par);
+  info.collapsed_cells_plain = collapsed;
+  info.collapsed_cells_guarded = guarded_collapsed;
+  if(guarded_collapsed < collapsed ||
+     (guarded_collapsed == collapsed && (guarded.flipped < best.flipped ||
+                                         (guarded.flipped == best.flipped && guarded.degenerate < best.degenerate))))
   {
     best = std::move(guarded);
     z = z_guarded;
@@ -161,7 +169,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
 
   // 4. variables, constraints and their elimination; the cells they make flat
   const Map_variables X = eliminate_map_constraints(m, graph, map, cut, options, info);
-  find_pinned_cells(m, graph, X, info);
+  std::vector<char> pinned;
+  find_pinned_cells(m, graph, X, info, pinned);
   // a line in a boundary plane with cells between it and the surface: those are flat, and
   // the other cells around the line must make its whole turn from that plane, which flipped
   // cells on every map measured, with the repairs or without.  Unless asked, the repairs
@@ -181,6 +190,24 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   Map_candidate best;
   best.y.assign(y0.data(), y0.data() + X.free);
   info.energy_continuous = E.evaluate(best.y, best.par);
+  count_map_orientation(best.par, info.flipped_cells_continuous, info.degenerate_cells_continuous, nullptr);
+  info.flipped_cells_untangled = info.flipped_cells_continuous;
+  info.degenerate_cells_untangled = info.degenerate_cells_continuous;
+  if(options.untangle_continuous && repairs && info.flipped_cells_continuous > 0 && options.untangling_iterations > 0)
+  {
+    Map_candidate u;
+    u.y = best.y;
+    const Untangling_info ui = untangle_continuous_map(E, pinned, options.untangling_iterations, u.y);
+    u.energy = E.evaluate(u.y, u.par);
+    count_map_orientation(u.par, u.flipped, u.degenerate, nullptr);
+    info.continuous_min_det = ui.min_det_before;
+    info.untangled_min_det = ui.min_det_after;
+    info.continuous_untangling_iterations = ui.lbfgs_iterations;
+    info.flipped_cells_untangled = u.flipped;
+    info.degenerate_cells_untangled = u.degenerate;
+  }
+  info.seconds_continuous_untangling = timer.time();
+  timer.reset();
 
   // 6-7. rounding, sanitisation
   const int mi = int(X.integers.size());

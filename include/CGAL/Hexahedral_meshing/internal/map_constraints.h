@@ -438,10 +438,12 @@ inline Map_variables eliminate_map_constraints(const Tetrahedral_mesh& m, const 
 // facets carry an axis transverse to it (a crease vertex, or a smooth vertex without angle
 // defect, where the line is tangent) gives one of them the boundary's integer: the whole
 // line lies in that boundary plane, and the cells between it and the surface are flat
+// `pinned` receives the flag of every cell
 inline void find_pinned_cells(const Tetrahedral_mesh& m, const Singularity_graph& graph, const Map_variables& X,
-                              Map_info& info)
+                              Map_info& info, std::vector<char>& pinned_cell)
 {
   const int nc = int(m.number_of_cells());
+  pinned_cell.assign(nc, 0);
   std::vector<char> in_pinned(m.number_of_vertices(), 0);
   for(int c = 0; c < nc; ++c)
   {
@@ -453,6 +455,7 @@ inline void find_pinned_cells(const Tetrahedral_mesh& m, const Singularity_graph
                X.same(v0, X.coordinate(c, 3, d));
     }
     info.pinned_cells += pinned;
+    pinned_cell[c] = pinned;
     if(pinned)
       for(int v : m.cells[c]) in_pinned[v] = 1;
   }

@@ -172,6 +172,31 @@ inline void count_map_orientation(const Corner_parameters& p, long& flipped, lon
   }
 }
 
+// the degenerate cells that no continuous variable can give volume again: along one axis
+// their four corners depend on integer variables alone and take one value (a singular line
+// rounded onto a boundary plane, two lines onto one grid line)
+inline long count_collapsed_cells(const Map_variables& X, const Corner_parameters& p)
+{
+  long collapsed = 0;
+  for(std::size_t c = 0; c < p.size(); ++c)
+  {
+    if(parameter_orientation(p[c]) != CGAL::ZERO) continue;
+    bool found = false;
+    for(int d = 0; d < 3 && !found; ++d)
+    {
+      bool integers_only = p[c][1][d] == p[c][0][d] && p[c][2][d] == p[c][0][d] && p[c][3][d] == p[c][0][d];
+      for(int l = 0; l < 4 && integers_only; ++l)
+      {
+        const int v = X.coordinate(int(c), l, d);
+        for(int k = X.start[v]; k < X.start[v + 1] && integers_only; ++k) integers_only = X.integer[X.terms[k].var] != 0;
+      }
+      found = integers_only;
+    }
+    collapsed += found;
+  }
+  return collapsed;
+}
+
 // A map candidate: reduced values, corner parameters, counts and energy
 struct Map_candidate
 {
@@ -179,12 +204,6 @@ struct Map_candidate
   Corner_parameters par;
   long flipped = 0, degenerate = 0;
   double energy = 0;
-
-  // fewer flipped cells, then fewer degenerate ones
-  bool better_than(const Map_candidate& o) const
-  {
-    return flipped < o.flipped || (flipped == o.flipped && degenerate < o.degenerate);
-  }
 };
 
 // a candidate from reduced values: sanitised, then its corner parameters, orientation

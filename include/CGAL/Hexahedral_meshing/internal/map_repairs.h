@@ -180,9 +180,11 @@ inline void search_integer_steps(const Map_energy& E, const Integer_solutions& s
 
 // the untangling problem of the map in the reduced variables that `free_variable` marks
 // (the others keep their values in y): every corner coordinate affine in them.  Cells with a
-// coordinate fixed on all four corners cannot change volume and are left out.
+// coordinate fixed on all four corners cannot change volume and are left out, and so are
+// the cells `inactive` flags (those the constraints make flat whatever the variables)
 inline Untangling_problem map_untangling_problem(const Map_energy& E, const std::vector<double>& y,
-                                                 const std::vector<char>& free_variable, std::vector<int>& variables)
+                                                 const std::vector<char>& free_variable, std::vector<int>& variables,
+                                                 const std::vector<char>* inactive = nullptr)
 {
   const Map_variables& X = *E.X;
   const int nc = E.cells();
@@ -225,12 +227,30 @@ inline Untangling_problem map_untangling_problem(const Map_energy& E, const std:
         if(int(up.var.size()) > up.start.back() || (l > 0 && ec != value[d])) fixed_axis[d] = false;
         value[d] = ec;
       }
-    if(fixed_axis[0] || fixed_axis[1] || fixed_axis[2]) up.active[c] = 0;
+    if(fixed_axis[0] || fixed_axis[1] || fixed_axis[2] || (inactive && (*inactive)[c])) up.active[c] = 0;
     up.G[c] = E.grads[c] * E.targets[c].inverse();
     up.weight[c] = E.vols[c] / E.total_volume;
   }
   up.start.push_back(int(up.var.size()));
   return up;
+}
+
+// the continuous map (integers still free) untangled: every reduced variable moves and every
+// constraint -- transitions, boundary planes, singular lines -- holds by construction (the
+// elimination); the cells the constraints make flat (`pinned`) are left out
+inline Untangling_info untangle_continuous_map(const Map_energy& E, const std::vector<char>& pinned, int iterations,
+                                               std::vector<double>& y)
+{
+  const std::vector<char> all(E.X->free, 1);
+  std::vector<int> vars;
+  const Untangling_problem up = map_untangling_problem(E, y, all, vars, &pinned);
+  const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
+  const int budget = int(std::min<long>(iterations, std::max(1L, 30000000L / active)));
+  std::vector<double> yc(vars.size());
+  for(std::size_t k = 0; k < vars.size(); ++k) yc[k] = y[vars[k]];
+  const Untangling_info ui = untangle_map(up, yc, budget);
+  for(std::size_t k = 0; k < vars.size(); ++k) y[vars[k]] = yc[k];
+  return ui;
 }
 
 // untangling: the quadratic energy does not resist inversion; with the integers kept, the
