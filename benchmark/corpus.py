@@ -82,7 +82,17 @@ def run(cmd, timeout):
 
 
 def verdict(vtk_file):
-    """Scaled Jacobian min / mean by VTK's Verdict."""
+    """Scaled Jacobian min / mean by VTK's Verdict, computed in a child process: VTK loaded
+    here would be counted in the resident size of every hexmesh forked after it."""
+    out = subprocess.run([sys.executable, os.path.abspath(__file__), "--verdict", vtk_file],
+                         capture_output=True, text=True)
+    if out.returncode != 0 or not out.stdout.strip():
+        return None
+    lo, mean = out.stdout.split()
+    return float(lo), float(mean)
+
+
+def verdict_here(vtk_file):
     import vtk
     r = vtk.vtkUnstructuredGridReader()
     r.SetFileName(vtk_file)
@@ -136,6 +146,9 @@ def one(name, path, a, work, extra):
         with open(prefix + ".report.json") as f:
             report = json.load(f)
     row = {"model": name, "code": code, "seconds": seconds, "mib": mib, "repair": name in NEEDS_REPAIR}
+    # the process's own peak (VmHWM) when it wrote a report, else what wait4 saw
+    if detail(report, "peak_memory_mb") is not None:
+        row["mib"] = detail(report, "peak_memory_mb")
     row["tets"] = report.get("tets") if report else None
     row["features"] = detail(report, "tet_feature_edges")
     row["crease_ends"] = detail(report, "crease_ends_after_correction")
@@ -188,6 +201,11 @@ def write_results(path, lines):
 
 def main():
     argv = sys.argv[1:]
+    if argv[:1] == ["--verdict"]:
+        v = verdict_here(argv[1])
+        if v:
+            print("%.17g %.17g" % v)
+        return
     extra = []
     if "--" in argv:
         extra = argv[argv.index("--") + 1:]
@@ -236,7 +254,7 @@ def main():
          "- pinned: cells the map's constraints make flat whatever the rounding; flipped: cells with negative "
          "orientation in parameter space (exact predicate), of the continuous map (integers free) and after "
          "rounding; Verdict: VTK's vtkMeshQuality on the written hex mesh; peak MiB: the process's maximum "
-         "resident size.", ""]
+         "resident size (VmHWM of hexmesh).", ""]
     L += table(rows)
     print("\n".join(L))
     if a.results:

@@ -42,7 +42,7 @@ const char* usage =
   "                   --stop-after map or when the map fails)\n"
   "  --tet-size R     tet edge length relative to the bounding-box diagonal (default 0.03)\n"
   "  --hex-size R     hex edge length relative to the bounding-box diagonal (default 0.05)\n"
-  "  --feature-angle D  sharp-edge threshold in degrees (default 30)\n"
+  "  --feature-angle D  sharp-edge threshold in degrees, in (0, 180) (default 30)\n"
   "  --repair         repair a self-intersecting, open or non-manifold surface\n"
   "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
   "  --frames FILE    use this frame field (one line per cell: 3x3 matrix row by row,\n"
@@ -182,8 +182,8 @@ int main(int argc, char** argv)
     if(!(options.tetrahedralization.tet_size > 0 && options.tetrahedralization.tet_size <= 1))
       throw Bad_argument{"--tet-size must be in (0, 1]"};
     if(!(options.hex_size > 0 && options.hex_size <= 1)) throw Bad_argument{"--hex-size must be in (0, 1]"};
-    if(!(options.tetrahedralization.feature_angle >= 0 && options.tetrahedralization.feature_angle <= 180))
-      throw Bad_argument{"--feature-angle must be in [0, 180]"};
+    if(!(options.tetrahedralization.feature_angle > 0 && options.tetrahedralization.feature_angle < 180))
+      throw Bad_argument{"--feature-angle must be in (0, 180)"};
   }
   catch(const Bad_argument& e)
   {

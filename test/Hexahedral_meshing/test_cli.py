@@ -75,7 +75,7 @@ def main():
         r = run(hexmesh, ["--help"], work)
         check(r.returncode == 0 and "Usage" in r.stdout and "--stop-after" in r.stdout, "--help")
         for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
-                     ["--hex-size", "-1"], ["--feature-angle", "400"], ["--stop-after", "never"],
+                     ["--hex-size", "-1"], ["--feature-angle", "400"], ["--feature-angle", "0"], ["--feature-angle", "180"], ["--stop-after", "never"],
                      ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"],
                      ["--resmoothing", "newton"], ["--resmoothing"]):
             r = run(hexmesh, args, work)

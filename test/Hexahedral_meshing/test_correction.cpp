@@ -18,6 +18,7 @@
 
 #include <map>
 #include <random>
+#include <set>
 
 namespace HM = CGAL::Hexahedral_meshing;
 typedef HM::Octahedral_group G;
@@ -377,6 +378,73 @@ static void test_lift()
   HM_CHECK_EQ(HM::lift_singular_lines(m), std::size_t(0));
 }
 
+// The corpus model `handle` (a smooth genus-1 solid) gets fields whose line network has a
+// node on a smooth boundary vertex (two or more lines end there), which ties the lines to
+// that boundary plane in the map.  The correction moves such nodes one layer inward: afterwards no
+// boundary vertex off the features has two interior singular edges, each former node keeps
+// one edge to the surface with its axis along it, and the boundary defects are unchanged.
+static void test_push_nodes()
+{
+  const HM::Triangle_soup handle = HM::IO::read_surface(data_dir + "/corpus/handle.off");
+  double size = 0;
+  auto prepare = [&]() {
+    HM::Tetrahedral_mesh m = HM::tetrahedralize(handle, HM::parameters::tet_size(size));
+    HM::refine_boundary_cells(m);
+    HM::compute_frame_field(m);
+    HM::compute_matchings(m);
+    return m;
+  };
+  auto nodes_on_surface = [](const HM::Tetrahedral_mesh& m, const HM::Singularity_graph& g) {
+    const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);
+    std::set<int> feature;
+    for(const auto& f : m.feature_edges) feature.insert({f[0], f[1]});
+    std::map<int, std::vector<const HM::Singular_edge*> > at;
+    for(const HM::Singular_edge& e : g.edges)
+      if(!e.surface)
+        for(int v : e.vertices)
+          if(boundary[v] && !feature.count(v)) at[v].push_back(&e);
+    return at;
+  };
+  HM::Correction_options off;
+  off.push_nodes = false;
+  // the first of a few tet sizes whose field has such a node
+  std::vector<int> nodes;
+  HM::Singularity_graph g0;
+  for(double s : {0.03, 0.025, 0.035, 0.04, 0.02})
+  {
+    size = s;
+    HM::Tetrahedral_mesh m0 = prepare();
+    g0 = HM::correct_singularities(m0, off);
+    for(const auto& v : nodes_on_surface(m0, g0))
+      if(v.second.size() >= 2) nodes.push_back(v.first);
+    if(!nodes.empty()) break;
+  }
+  HM::Tetrahedral_mesh m1 = prepare();
+  HM::Correction_info info;
+  const HM::Singularity_graph g1 = HM::correct_singularities(m1, HM::Correction_options(), &info);
+  std::cout << "push nodes: tet size " << size << ", " << nodes.size() << " nodes on the surface without the push, "
+            << info.node_pushes << " pushes" << std::endl;
+  HM_CHECK(!nodes.empty()); // the configuration the test is about
+  HM_CHECK(info.node_pushes >= long(nodes.size()));
+  HM_CHECK_EQ(info.after.compound, 0L);
+  HM_CHECK_EQ(g1.total_quarter_turns, g0.total_quarter_turns);
+  const auto at = nodes_on_surface(m1, g1);
+  for(const auto& v : at) HM_CHECK_EQ(v.second.size(), std::size_t(1));
+  // vertices keep their indices (refinement only appends): each former node is now off
+  // the lines (two lines that only met there, now joined inside) or the surface end of one
+  // line, whose axis runs along its edge
+  for(int x : nodes)
+  {
+    const auto it = at.find(x);
+    if(it == at.end()) continue;
+    const HM::Singular_edge& e = *it->second.front();
+    HM_CHECK(e.admissible);
+    HM_CHECK(e.axis_angle_deg < 45);
+  }
+  HM_CHECK(HM::check_tetrahedral_mesh(m1).valid);
+  HM_CHECK(all_cells_positive(m1));
+}
+
 static void test_compound_loop()
 {
   // two sheets on the same square: its boundary loop carries Rx * Rz, a body-diagonal
@@ -670,6 +738,7 @@ int main()
   test_crossing_sheets();
   test_mixed_zigzag();
   test_lift();
+  test_push_nodes();
   test_compound_loop();
   test_resmoothing_known_minimum();
   test_resmoothing_methods();

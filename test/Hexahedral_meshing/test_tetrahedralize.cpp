@@ -5,6 +5,7 @@
 #include "test_support.h"
 
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/feature_curves.h>
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
@@ -12,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <set>
 
 namespace HM = CGAL::Hexahedral_meshing;
@@ -59,8 +61,12 @@ static HM::Tetrahedral_mesh check_meshing(const HM::Triangle_soup& surface, doub
   HM::Triangle_soup b = HM::boundary_surface(m);
   const double diag = m.bbox_diagonal();
   const double d = HM::hausdorff_distance(b, info.meshed_surface, diag / 100);
-  hm_test::report(d <= 0.2 * size * diag, "boundary close to the surface", __FILE__, __LINE__,
-                  name + ": " + hm_test::values(d / diag, 0.2 * size));
+  // (creases left unprotected, facets of a tessellated smooth surface or short curves, may
+  // be cut across by up to a third of a tet)
+  const HM::Feature_curve_info& fc = info.feature_curve_info;
+  const double bound = (fc.tessellation_edges > 0 || fc.curves_dropped > 0 ? 0.3 : 0.2) * size;
+  hm_test::report(d <= bound * diag, "boundary close to the surface", __FILE__, __LINE__,
+                  name + ": " + hm_test::values(d / diag, bound));
   std::cout << name << ": " << m.cells.size() << " tets, " << m.feature_edges.size() << " feature edges, "
             << m.feature_corners.size() << " corners, chi " << c.euler_characteristic << ", Hausdorff "
             << d / diag << " x diag, Mesh_3 " << info.seconds_mesh_3 << " s" << std::endl;
@@ -161,8 +167,82 @@ static void test_models()
   check_meshing(elk, 0.03, {0, -1, true}, o);
 }
 
+// Feature curves: a prism of 10 facets turns 36 degrees at each side edge and 90 at its
+// rims.  At the scale of a hex edge of 0.8 the side edges' neighbours (0.31 away) share
+// their turning: a tessellated cylinder, whose only creases are its two rims; at a scale of
+// 0.2 the facets are wider than half a hex and every edge is a crease, the rims split at
+// the corners where three creases meet.  A cube has its 12 edges.  Short curves with a free
+// end go; a bad angle is refused.
+static void test_feature_curves()
+{
+  const HM::Triangle_soup prism = HM::make_cylinder_surface(0.5, 1., 10);
+  HM::Feature_curve_info info;
+  HM::Feature_curve_options o;
+  o.scale = 0.8;
+  std::vector<HM::Feature_curve> curves = HM::detect_feature_curves(prism, o, &info);
+  std::cout << "prism 10, scale 0.8: " << info.candidate_edges << " candidates, " << info.tessellation_edges
+            << " tessellation edges, " << info.curves_kept << " curves" << std::endl;
+  HM_CHECK_EQ(info.candidate_edges, 30L);
+  HM_CHECK_EQ(info.tessellation_edges, 10L);
+  HM_CHECK_EQ(info.curves_kept, 2L);
+  HM_CHECK_EQ(info.feature_edges, 20L);
+  for(const HM::Feature_curve& c : curves)
+  {
+    HM_CHECK(c.status == HM::Feature_curve::KEPT);
+    HM_CHECK(c.closed);
+    HM_CHECK_EQ(c.vertices.size(), std::size_t(11));
+    HM_CHECK(std::abs(c.angle_mean_deg - 90.) < 1e-6);
+    HM_CHECK(!c.concave);
+    const double z = prism.points[c.vertices.front()].z();
+    for(int v : c.vertices) HM_CHECK_EQ(prism.points[v].z(), z); // a rim
+  }
+  // the same with named parameters
+  const std::vector<HM::Feature_curve> np_curves =
+    HM::detect_feature_curves(prism, HM::parameters::feature_angle(30.).hex_size(0.8));
+  HM_CHECK_EQ(np_curves.size(), curves.size());
+  o.scale = 0.2;
+  curves = HM::detect_feature_curves(prism, o, &info);
+  HM_CHECK_EQ(info.tessellation_edges, 0L);
+  HM_CHECK_EQ(info.curves_kept, 30L); // 10 side edges, each rim in 10 pieces
+  for(const HM::Feature_curve& c : curves) HM_CHECK(!c.closed && c.vertices.size() == 2);
+  // a cube: 12 curves of length 1 between its 8 corners
+  curves = HM::detect_feature_curves(HM::make_cube_surface(1., 3), HM::Feature_curve_options(), &info);
+  HM_CHECK_EQ(info.curves_kept, 12L);
+  for(const HM::Feature_curve& c : curves) HM_CHECK(std::abs(c.length - 1.) < 1e-12);
+  // a minimum length above the cube's side: every curve is between two corners, no free
+  // end, so none goes
+  o = HM::Feature_curve_options();
+  o.minimum_length = 2;
+  HM::detect_feature_curves(HM::make_cube_surface(1., 3), o, &info);
+  HM_CHECK_EQ(info.curves_kept, 12L);
+  // the prism's rims are closed: shorter than the minimum length, they go
+  o.scale = 0.8;
+  o.minimum_length = 4;
+  curves = HM::detect_feature_curves(prism, o, &info);
+  HM_CHECK_EQ(info.curves_kept, 0L);
+  HM_CHECK_EQ(info.curves_dropped, 2L);
+  for(const HM::Feature_curve& c : curves) HM_CHECK(c.status == HM::Feature_curve::TOO_SHORT);
+  for(double bad : {0., 180., -5., std::nan("")})
+  {
+    o = HM::Feature_curve_options();
+    o.feature_angle = bad;
+    bool thrown = false;
+    try { HM::detect_feature_curves(prism, o); }
+    catch(const HM::Error& e) { thrown = e.code() == HM::INVALID_ARGUMENT; }
+    HM_CHECK(thrown);
+  }
+  // the tet mesh protects the rims only: every feature edge lies in a cap's plane
+  HM::Tetrahedralization_options to;
+  to.feature_scale = 0.8 / std::sqrt(3.); // the bounding-box diagonal is sqrt(3)
+  HM::Tetrahedral_mesh m = HM::tetrahedralize(prism, to);
+  HM_CHECK(!m.feature_edges.empty());
+  for(const auto& e : m.feature_edges)
+    HM_CHECK(m.points[e[0]].z() == m.points[e[1]].z() && (m.points[e[0]].z() == 0. || m.points[e[0]].z() == 1.));
+}
+
 int main()
 {
+  test_feature_curves();
   test_analytic_shapes();
   test_models();
   return hm_test::finish("test_tetrahedralize");

@@ -206,11 +206,18 @@ prepare_tetrahedral_mesh(Tetrahedral_mesh& mesh, double feature_angle_deg = 30.)
 /// adjacency must be built.
 CGAL_HM_INLINE void detect_boundary_features(Tetrahedral_mesh& mesh, double angle_deg);
 
+/// \ingroup PkgHexahedralMeshingRef
+/// numbers the boundary patches (`facet_patches`): the regions of boundary facets between
+/// the feature edges.  The adjacency and the feature edges must be set.
+CGAL_HM_INLINE void segment_boundary_patches(Tetrahedral_mesh& mesh);
+
 namespace internal {
 // Gives boundary facets without a patch (e.g. after cells were added to or removed from a
 // Mesh_3 complex) the patch of a neighbouring boundary facet, and keeps only the feature
 // edges and corners that lie on the boundary.  The adjacency must be built.
 CGAL_HM_INLINE void complete_boundary_annotations(Tetrahedral_mesh& m);
+
+inline Eigen::Vector3d eigen_point(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
 
 // 1 for the vertices of boundary facets.  The adjacency must be built.
 inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)

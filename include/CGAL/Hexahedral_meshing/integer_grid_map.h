@@ -156,6 +156,11 @@ struct Map_info
   /// boundary patch's integer, so the whole line lies in that boundary plane
   long pinning_lines = 0;
   std::vector<int> pinning_line_ends;
+  /// the interior singular lines with a transverse coordinate whose expression after the
+  /// elimination is exactly a boundary plane's (so the line lies in that plane whatever the
+  /// solve), and per line the vertex where the tie was found
+  long tied_lines = 0;
+  std::vector<int> tied_line_vertices;
   /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before
   /// and after rounding
   double energy_continuous = 0, energy = 0;

@@ -51,6 +51,12 @@ struct Correction_options
   /// move interior singular lines off the smooth boundary vertices they run through
   /// (`lift_singular_lines()`)
   bool lift_lines = true;
+  /// move nodes of the line network off the surface: where two or more interior singular
+  /// edges end at a smooth boundary vertex, the lines are swept to one interior vertex of
+  /// its ring and a single edge carries their product to the surface.  A node on the
+  /// surface ties every line of its network to the boundary plane there, which flattens the
+  /// cells between them in the map
+  bool push_nodes = true;
   /// re-smooth the frames with the corrected matchings fixed (§6.4)
   bool resmooth = true;
   /// Gauss-Seidel by default: the same hexes and quality (scaled Jacobians within 0.012) on
@@ -99,6 +105,8 @@ struct Correction_info
   long zigzag_removals = 0, compound_splits = 0, cells_added = 0;
   /// boundary vertices taken off the singular lines by `lift_singular_lines()`
   long line_lifts = 0;
+  /// nodes moved off the surface (`Correction_options::push_nodes`)
+  long node_pushes = 0;
   /// boundary facets given a new ghost transition to make their surface edges admissible
   long surface_relabels = 0;
   /// extra fix-and-re-smooth passes run because re-smoothing changed a surface edge's type

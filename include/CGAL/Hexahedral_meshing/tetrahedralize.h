@@ -17,6 +17,8 @@
 
 #include <CGAL/Unique_hash_map.h>
 
+#include <CGAL/Hexahedral_meshing/feature_curves.h>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -30,14 +32,19 @@ struct Tetrahedralization_options
 {
   /// target tet edge length, relative to the bounding-box diagonal of the surface
   double tet_size = 0.03;
-  /// sharp-feature threshold in degrees: an edge is sharp if its two triangle normals
-  /// differ by more than this (`Polyhedral_mesh_domain_with_features_3::detect_features()`).
-  /// 30 rather than CGAL's usual 60: a crease between 120 and 150 degrees that is left
-  /// unprotected gets a jagged tet boundary, and the frames of its cells then switch between
-  /// the two ways of turning across it (at 135 degrees both are 45 degrees off), which puts
-  /// singular lines just under the surface (fandisk: 4-20x more flipped map cells at 60)
+  /// sharp-feature threshold in degrees, in (0, 180): an edge is a candidate crease if its
+  /// two triangle normals differ by more than this (`detect_feature_curves()`).  30 rather
+  /// than CGAL's usual 60: a crease between 120 and 150 degrees that is left unprotected
+  /// gets a jagged tet boundary, and the frames of its cells then switch between the two
+  /// ways of turning across it (at 135 degrees both are 45 degrees off), which puts singular
+  /// lines just under the surface
   double feature_angle = 30.;
-  /// protect sharp features (edges and corners)
+  /// the length scale of the features, about one hex edge, relative to the bounding-box
+  /// diagonal (`Feature_curve_options::scale`): a candidate crease whose neighbours within
+  /// half of it share its turning is a facet of a tessellated smooth surface, and curves
+  /// shorter than it with a free end are dropped
+  double feature_scale = 0.05;
+  /// protect the feature curves of `detect_feature_curves()` (edges and corners)
   bool detect_features = true;
   /// repair a surface that fails `check_surface()` instead of refusing it
   bool repair_surface = false;
@@ -57,8 +64,11 @@ struct Tetrahedralization_info
   Triangle_soup meshed_surface;
   /// repair steps and warnings, one line each
   std::vector<std::string> log;
-  /// number of Mesh_3 feature polylines and corners protected
+  /// number of Mesh_3 feature edges protected
   std::size_t feature_polylines = 0;
+  /// the feature curves of the meshed surface (kept and dropped) and their figures
+  std::vector<Feature_curve> feature_curves;
+  Feature_curve_info feature_curve_info;
   double seconds_mesh_3 = 0, seconds_optimisation = 0;
   /// the boundary checks of the result
   Tetrahedral_mesh_check check;

@@ -343,6 +343,49 @@ CGAL_HM_INLINE Tetrahedral_mesh_check check_tetrahedral_mesh(const Tetrahedral_m
   return r;
 }
 
+namespace internal {
+// patches: flood fill of the boundary triangles across the edges not marked sharp,
+// numbered in the order of their first triangle
+inline void flood_boundary_patches(Tetrahedral_mesh& m, const std::vector<Boundary_triangle>& tris,
+                                   const std::vector<std::array<int, 3> >& across,
+                                   const std::vector<std::array<char, 3> >& sharp)
+{
+  m.facet_patches.assign(m.cells.size(), {{-1, -1, -1, -1}});
+  std::vector<int> patch(tris.size(), -1), stack;
+  int np = 0;
+  for(std::size_t s = 0; s < tris.size(); ++s)
+  {
+    if(patch[s] >= 0) continue;
+    patch[s] = np;
+    stack.assign(1, int(s));
+    while(!stack.empty())
+    {
+      int t = stack.back(); stack.pop_back();
+      for(int k = 0; k < 3; ++k)
+      {
+        int o = across[t][k];
+        if(o >= 0 && !sharp[t][k] && patch[o] < 0) { patch[o] = np; stack.push_back(o); }
+      }
+    }
+    ++np;
+  }
+  for(std::size_t t = 0; t < tris.size(); ++t)
+    m.facet_patches[tris[t].cell][tris[t].facet] = patch[t];
+}
+} // namespace internal
+
+CGAL_HM_INLINE void segment_boundary_patches(Tetrahedral_mesh& m)
+{
+  std::vector<internal::Boundary_triangle> tris = internal::boundary_triangles(m);
+  std::vector<std::array<int, 3> > across;
+  internal::boundary_edge_adjacency(tris, across);
+  std::vector<std::array<char, 3> > sharp(tris.size(), {{0, 0, 0}});
+  for(std::size_t t = 0; t < tris.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+      sharp[t][k] = m.is_feature_edge(tris[t].v[k], tris[t].v[(k + 1) % 3]);
+  internal::flood_boundary_patches(m, tris, across, sharp);
+}
+
 CGAL_HM_INLINE void detect_boundary_features(Tetrahedral_mesh& m, double angle_deg)
 {
   std::vector<internal::Boundary_triangle> tris = internal::boundary_triangles(m);
@@ -375,28 +418,7 @@ CGAL_HM_INLINE void detect_boundary_features(Tetrahedral_mesh& m, double angle_d
       }
     }
   std::sort(m.feature_edges.begin(), m.feature_edges.end());
-  // patches: flood fill across non-sharp edges, numbered in order of first triangle
-  m.facet_patches.assign(m.cells.size(), {{-1, -1, -1, -1}});
-  std::vector<int> patch(tris.size(), -1), stack;
-  int np = 0;
-  for(std::size_t s = 0; s < tris.size(); ++s)
-  {
-    if(patch[s] >= 0) continue;
-    patch[s] = np;
-    stack.assign(1, int(s));
-    while(!stack.empty())
-    {
-      int t = stack.back(); stack.pop_back();
-      for(int k = 0; k < 3; ++k)
-      {
-        int o = across[t][k];
-        if(o >= 0 && !sharp[t][k] && patch[o] < 0) { patch[o] = np; stack.push_back(o); }
-      }
-    }
-    ++np;
-  }
-  for(std::size_t t = 0; t < tris.size(); ++t)
-    m.facet_patches[tris[t].cell][tris[t].facet] = patch[t];
+  internal::flood_boundary_patches(m, tris, across, sharp);
   // corners: feature-edge degree 1 or > 2, or a sharp turn of a feature curve
   std::vector<std::vector<int> > inc(m.points.size());
   for(const auto& e : m.feature_edges) { inc[e[0]].push_back(e[1]); inc[e[1]].push_back(e[0]); }

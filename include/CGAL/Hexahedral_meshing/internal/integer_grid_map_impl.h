@@ -171,6 +171,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   const Map_variables X = eliminate_map_constraints(m, graph, map, cut, options, info);
   std::vector<char> pinned;
   find_pinned_cells(m, graph, X, info, pinned);
+  find_tied_lines(m, graph, map, X, info);
   // a line in a boundary plane with cells between it and the surface: those are flat, and
   // the other cells around the line must make its whole turn from that plane, which flipped
   // cells on every map measured, with the repairs or without.  Unless asked, the repairs

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -480,6 +481,57 @@ inline void find_pinned_cells(const Tetrahedral_mesh& m, const Singularity_graph
   std::sort(info.pinning_line_ends.begin(), info.pinning_line_ends.end());
   info.pinning_line_ends.erase(std::unique(info.pinning_line_ends.begin(), info.pinning_line_ends.end()),
                                info.pinning_line_ends.end());
+}
+
+// the exact form of a copy coordinate's expression, for comparisons
+inline std::vector<double> expression_key(const Map_variables& X, int v)
+{
+  std::vector<double> key(1, X.constant[v]);
+  for(int k = X.start[v]; k < X.start[v + 1]; ++k)
+  {
+    key.push_back(double(X.terms[k].var));
+    key.push_back(X.terms[k].c);
+  }
+  return key;
+}
+
+// the interior singular lines with a transverse coordinate whose expression is exactly
+// that of a boundary plane's constrained coordinate: whatever the solve and the rounding,
+// such a line lies in that boundary plane (an end where its axis is tangent to the surface,
+// or a chain of constraints to one, ties it there).  Their number and, per line, the
+// vertex where the tie was found go to `info`
+inline void find_tied_lines(const Tetrahedral_mesh& m, const Singularity_graph& graph, const Integer_grid_map& map,
+                            const Map_variables& X, Map_info& info)
+{
+  std::set<std::vector<double> > planes;
+  for(std::size_t c = 0; c < m.number_of_cells(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+      {
+        const int l = Tetrahedral_mesh::facet_local_vertices(i)[0];
+        planes.insert(expression_key(X, X.coordinate(int(c), l, map.boundary_axes[c][i])));
+      }
+  for(const Singular_polyline& pl : graph.polylines)
+  {
+    if(pl.surface) continue;
+    int tie = -1;
+    for(std::size_t j = 0; j < pl.edges.size() && tie < 0; ++j)
+    {
+      const Singular_edge& e = graph.edges[pl.edges[j]];
+      if(e.surface) continue;
+      const int k = aligned_axis(map.alignment[e.cell], OG::axis(e.type));
+      for(int d = 0; d < 3 && tie < 0; ++d)
+        for(int v : e.vertices)
+          if(d != k && planes.count(expression_key(X, X.coordinate(e.cell, m.local_index(e.cell, v), d))))
+          {
+            tie = v;
+            break;
+          }
+    }
+    if(tie < 0) continue;
+    ++info.tied_lines;
+    info.tied_line_vertices.push_back(tie);
+  }
 }
 
 } // namespace internal

@@ -85,7 +85,21 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
                                " tets at tet size " + internal::fixed(o.tetrahedralization.tet_size, 4),
                              estimate_pipeline_memory(expected_tets), memory_limit, "use a larger --tet-size");
       Tetrahedralization_info info;
-      r.tets = tetrahedralize(soup, o.tetrahedralization, &info);
+      Tetrahedralization_options to = o.tetrahedralization;
+      to.feature_scale = o.hex_size; // the features that matter at the scale of a hex
+      r.tets = tetrahedralize(soup, to, &info);
+      const Feature_curve_info& fc = info.feature_curve_info;
+      rep.details.emplace_back("feature_candidate_edges", double(fc.candidate_edges));
+      rep.details.emplace_back("feature_tessellation_edges", double(fc.tessellation_edges));
+      rep.details.emplace_back("feature_curves", double(fc.curves_kept));
+      rep.details.emplace_back("feature_curves_dropped", double(fc.curves_dropped));
+      rep.details.emplace_back("feature_curve_edges", double(fc.feature_edges));
+      rep.details.emplace_back("feature_curve_seconds", fc.seconds);
+      if(fc.curves_dropped > 0)
+        rep.warnings.push_back(std::to_string(fc.curves_dropped) + " feature curves shorter than a hex edge with a free "
+                               "end were not protected (" + std::to_string(fc.tessellation_edges) + " of the " +
+                               std::to_string(fc.candidate_edges) + " edges sharper than the feature angle are facets "
+                               "of a tessellated smooth surface)");
       rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
       r.surface = info.meshed_surface;
       rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
@@ -209,6 +223,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
     rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
     rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
+    rep.details.emplace_back("correction_node_pushes", double(corr.node_pushes));
     rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
     rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
     rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
@@ -266,6 +281,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("map_continuous_untangling_seconds", mi.seconds_continuous_untangling);
       rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
       rep.details.emplace_back("map_pinning_lines", double(mi.pinning_lines));
+      rep.details.emplace_back("map_tied_lines", double(mi.tied_lines));
       rep.details.emplace_back("map_separation_guards", double(mi.separation_guards));
       rep.details.emplace_back("map_guarded_roundings", double(mi.guarded_roundings));
       rep.details.emplace_back("map_collapsed_cells_plain", double(mi.collapsed_cells_plain));

@@ -97,14 +97,16 @@ inline std::vector<int> link_path(const Tetrahedral_mesh& m, const Vertex_cell_i
 // Moves the singularity of x-p across the fan x v_j v_j+1 of `path`, cancelling edge by
 // edge, and checks the result: x-q no longer compound (regular with `clear_x`), x-p and
 // the inner fan edges regular, the path admissible.  On failure the matchings are restored.
-inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path,
-                      bool clear_x = false)
+struct Saved_matching { int cell, facet; G::Element old; };
+
+// the application part of a fan sweep: the facets x path[j] path[j+1] in order, each
+// multiplied by the inverse of the current type of x-path[j], so that x-path[j] becomes
+// regular and its type moves on to x-path[j+1] (and to the path edge).  The old matchings
+// are appended to `saved`; false if a facet of the fan is missing
+inline bool apply_fan_sweep(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path,
+                            std::vector<Saved_matching>& saved)
 {
-  struct Saved { int cell, facet; G::Element old; };
-  std::vector<Saved> saved;
-  const int p = path.front(), q = path.back();
-  bool ok = path.size() >= 2;
-  for(std::size_t j = 0; ok && j + 1 < path.size(); ++j)
+  for(std::size_t j = 0; j + 1 < path.size(); ++j)
   {
     const int a = path[j], b = path[j + 1];
     int s = -1, i = -1;
@@ -113,13 +115,27 @@ inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x
       const int f = facet_with_vertices(m, c, x, a, b);
       if(f >= 0 && (s < 0 || c < s)) { s = c; i = f; }
     }
-    if(s < 0) { ok = false; break; }
+    if(s < 0) return false;
     // the edge x-a, read counter-clockwise about the facet of s
     const bool forward = facet_has_directed_edge(m, s, i, x, a);
     const G::Element T = forward ? edge_type(m, x, a, s) : edge_type(m, a, x, s);
     saved.push_back({s, i, m.matchings[s][i]});
     apply_facet_transformation(m, s, i, G::inverse(T));
   }
+  return true;
+}
+
+inline void restore_matchings(Tetrahedral_mesh& m, const std::vector<Saved_matching>& saved)
+{
+  for(auto it = saved.rbegin(); it != saved.rend(); ++it) m.set_matching(it->cell, it->facet, it->old);
+}
+
+inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path,
+                      bool clear_x = false)
+{
+  std::vector<Saved_matching> saved;
+  const int p = path.front(), q = path.back();
+  bool ok = path.size() >= 2 && apply_fan_sweep(m, index, x, path, saved);
   auto state = [&](int a, int b, bool& singular, bool& compound) {
     Singular_edge e;
     singular = classify_edge(m, std::min(a, b), std::max(a, b), index.cell_with_edge(m, a, b), e);
@@ -130,8 +146,7 @@ inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x
   if(ok) { state(x, p, singular, compound); ok = !singular; }
   for(std::size_t j = 1; ok && j + 1 < path.size(); ++j) { state(x, path[j], singular, compound); ok = !singular; }
   for(std::size_t j = 0; ok && j + 1 < path.size(); ++j) { state(path[j], path[j + 1], singular, compound); ok = !compound; }
-  if(!ok)
-    for(auto it = saved.rbegin(); it != saved.rend(); ++it) m.set_matching(it->cell, it->facet, it->old);
+  if(!ok) restore_matchings(m, saved);
   return ok;
 }
 
@@ -273,6 +288,28 @@ inline bool on_surface(const Tetrahedral_mesh& m, const Vertex_cell_index& index
   return false;
 }
 
+// the ring of a boundary vertex has few interior vertices: splits the edges of the link
+// (opposite x) that are neither on the surface nor singular; their midpoints are interior
+// vertices of the ring that no singular edge touches
+inline void refine_boundary_ring(Tetrahedral_mesh& m, Vertex_cell_index& index, int x)
+{
+  std::set<std::pair<int, int> > link_edges;
+  for(int c : index.cells_of(x))
+  {
+    int o[3], k = 0;
+    for(int v : m.cells[c]) if(v != x) o[k++] = v;
+    for(int i = 0; i < 3; ++i)
+      for(int j = i + 1; j < 3; ++j) link_edges.insert({std::min(o[i], o[j]), std::max(o[i], o[j])});
+  }
+  for(const auto& e : link_edges)
+  {
+    Singular_edge se;
+    const int c = index.cell_with_edge(m, e.first, e.second);
+    if(c < 0 || on_surface(m, index, e.first, e.second) || classify_edge(m, e.first, e.second, c, se)) continue;
+    split_edge(m, e.first, e.second, &index);
+  }
+}
+
 } // namespace internal
 
 CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m) { return internal::lift_singular_lines_step(m, nullptr); }
@@ -358,24 +395,7 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
       // types would fail through the new vertices too), and once per vertex
       if(!lifted && no_path && cache && cache->refined_rings.insert(x).second)
       {
-        // the ring of a boundary vertex has few interior vertices: split the edges of the
-        // link (opposite x) that are neither on the surface nor singular; their midpoints
-        // are interior vertices of the ring
-        std::set<std::pair<int, int> > link_edges;
-        for(int c : index.cells_of(x))
-        {
-          int o[3], k = 0;
-          for(int v : m.cells[c]) if(v != x) o[k++] = v;
-          for(int i = 0; i < 3; ++i)
-            for(int j = i + 1; j < 3; ++j) link_edges.insert({std::min(o[i], o[j]), std::max(o[i], o[j])});
-        }
-        for(const auto& e : link_edges)
-        {
-          Singular_edge se;
-          const int c = index.cell_with_edge(m, e.first, e.second);
-          if(c < 0 || on_surface(m, index, e.first, e.second) || classify_edge(m, e.first, e.second, c, se)) continue;
-          split_edge(m, e.first, e.second, &index);
-        }
+        refine_boundary_ring(m, index, x);
         lifted = try_lift();
       }
       if(!lifted) continue;
@@ -391,6 +411,122 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
     }
   }
   return lifts;
+}
+
+// Moves a node of the line network off the surface: two or more interior singular edges
+// x-p_i end at the boundary vertex x.  Each is swept across the fan of x to a path
+// p_i ... y ending at one interior vertex y of x's ring (the one most inward first), so
+// that the lines meet at y and the edge y-x carries their product to the surface.  Kept if
+// every x-p_i and every inner fan edge is then regular, the paths admissible, and y-x either
+// regular (the lines only passed through x) or a quarter turn about itself (a line normal
+// to the surface, with a proper end); otherwise the matchings are restored.
+inline bool push_node_inward(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& ends,
+                             const std::function<bool(int)>& free_vertex)
+{
+  const Eigen::Vector3d px = eigen_point(m.points[x]);
+  Eigen::Vector3d inward = Eigen::Vector3d::Zero();
+  std::set<int> link;
+  for(int c : index.cells_of(x))
+    for(int v : m.cells[c])
+    {
+      inward += eigen_point(m.points[v]) - px;
+      if(v != x) link.insert(v);
+    }
+  std::vector<std::pair<double, int> > candidates;
+  for(int y : link)
+    if(free_vertex(y)) candidates.push_back(std::make_pair(-(eigen_point(m.points[y]) - px).normalized().dot(inward), y));
+  std::sort(candidates.begin(), candidates.end());
+  auto singular = [&](int a, int b, Singular_edge& e) {
+    return classify_edge(m, std::min(a, b), std::max(a, b), index.cell_with_edge(m, a, b), e);
+  };
+  const std::size_t tries = std::min<std::size_t>(candidates.size(), 4);
+  for(std::size_t t = 0; t < tries; ++t)
+  {
+    const int y = candidates[t].second;
+    std::vector<Saved_matching> saved;
+    std::set<int> used;
+    std::vector<std::vector<int> > paths;
+    bool ok = true;
+    for(std::size_t k = 0; ok && k < ends.size(); ++k)
+    {
+      const int p = ends[k];
+      auto allowed = [&](int v) { return v == p || v == y || (free_vertex(v) && !used.count(v)); };
+      const std::vector<int> path = link_path(m, index, x, p, y, allowed);
+      ok = path.size() >= 2 && apply_fan_sweep(m, index, x, path, saved);
+      for(std::size_t j = 1; ok && j + 1 < path.size(); ++j) used.insert(path[j]);
+      paths.push_back(path);
+    }
+    Singular_edge e;
+    for(std::size_t k = 0; ok && k < ends.size(); ++k) ok = !singular(x, ends[k], e);
+    for(std::size_t k = 0; ok && k < paths.size(); ++k)
+      for(std::size_t j = 0; ok && j + 1 < paths[k].size(); ++j)
+      {
+        if(j > 0) ok = !singular(x, paths[k][j], e);
+        if(ok && singular(paths[k][j], paths[k][j + 1], e)) ok = e.admissible;
+      }
+    if(ok && singular(x, y, e))
+      ok = e.admissible && e.type_class == G::AXIS_QUARTER_TURN && e.axis_angle_deg < 45;
+    if(ok) return true;
+    restore_matchings(m, saved);
+  }
+  return false;
+}
+
+inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* cache)
+{
+  // each push takes one boundary vertex off the interior singular edges and puts none on
+  // the surface: bounded.  Rings are refined (once per vertex) only with a state
+  std::size_t pushes = 0;
+  for(int pass = 0; pass < 100000; ++pass)
+  {
+    const std::size_t cells_at_start = m.cells.size();
+    Singularity_graph g = take_graph(m, cache);
+    const std::vector<char> boundary = boundary_vertex_flags(m);
+    std::vector<char> keep(m.number_of_vertices(), 0), singular(m.number_of_vertices(), 0);
+    for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
+    for(int v : m.feature_corners) keep[v] = 1;
+    std::map<int, std::vector<int> > ends; // boundary vertex -> the other ends of its interior singular edges
+    for(const Singular_edge& e : g.edges)
+    {
+      singular[e.vertices[0]] = singular[e.vertices[1]] = 1;
+      if(e.surface) continue;
+      for(int k = 0; k < 2; ++k)
+        if(boundary[e.vertices[k]]) ends[e.vertices[k]].push_back(e.vertices[1 - k]);
+    }
+    auto free_vertex = [&](int v) {
+      return std::size_t(v) >= boundary.size() || (!boundary[v] && !singular[v]);
+    };
+    std::unique_ptr<Vertex_cell_index> index_ptr;
+    std::set<int> touched; // the graph is stale around an earlier push of this pass
+    std::size_t done = 0;
+    for(const auto& xe : ends)
+    {
+      const int x = xe.first;
+      if(xe.second.size() < 2 || keep[x] || touched.count(x)) continue;
+      bool near = false;
+      for(int p : xe.second) near = near || touched.count(p);
+      if(near) continue;
+      if(!index_ptr) index_ptr.reset(new Vertex_cell_index(m));
+      Vertex_cell_index& index = *index_ptr;
+      bool pushed = push_node_inward(m, index, x, xe.second, free_vertex);
+      if(!pushed && cache && cache->refined_rings.insert(x).second)
+      {
+        refine_boundary_ring(m, index, x);
+        pushed = push_node_inward(m, index, x, xe.second, free_vertex);
+      }
+      if(!pushed) continue;
+      ++done;
+      for(int c : index.cells_of(x))
+        for(int v : m.cells[c]) touched.insert(v);
+    }
+    pushes += done;
+    if(done == 0)
+    {
+      if(m.cells.size() == cells_at_start) keep_graph(cache, std::move(g));
+      break;
+    }
+  }
+  return pushes;
 }
 
 inline std::string compound_edge_list(const Singularity_graph& g)
@@ -655,6 +791,14 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
         info.line_lifts += long(l);
         info.cells_added += long(m.number_of_cells() - cells); // rings refined for a lift
         changed += l;
+      }
+      if(o.push_nodes)
+      {
+        const std::size_t cells = m.number_of_cells();
+        const std::size_t k = internal::push_nodes_off_surface_step(m, &cache);
+        info.node_pushes += long(k);
+        info.cells_added += long(m.number_of_cells() - cells);
+        changed += k;
       }
       if(o.split_compounds)
       {

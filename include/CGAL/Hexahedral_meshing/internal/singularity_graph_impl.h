@@ -26,7 +26,6 @@ namespace internal {
 
 typedef Octahedral_group G;
 
-inline Eigen::Vector3d eigen_point(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
 
 // For the edge of local vertices (ia, ib) of a positively oriented cell, the other two
 // local vertices (x, y) with (ia, ib, x, y) an even permutation, i.e.

@@ -197,7 +197,23 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
 
   CGAL::Random rng(o.random_seed);
   Mesh_3_domain domain(sm, &rng);
-  if(o.detect_features) domain.detect_features(o.feature_angle);
+  if(o.detect_features)
+  {
+    // the package's own curves (creases, not the facets of a tessellated smooth surface),
+    // given to Mesh_3 as polylines to protect
+    Feature_curve_options fo;
+    fo.feature_angle = o.feature_angle;
+    fo.scale = o.feature_scale * diag;
+    info.feature_curves = detect_feature_curves(soup, fo, &info.feature_curve_info);
+    std::vector<std::vector<Point_3> > polylines;
+    for(const Feature_curve& c : info.feature_curves)
+    {
+      if(c.status != Feature_curve::KEPT) continue;
+      polylines.emplace_back();
+      for(int v : c.vertices) polylines.back().push_back(soup.points[v]);
+    }
+    if(!polylines.empty()) domain.add_features(polylines.begin(), polylines.end());
+  }
 
   namespace p = CGAL::parameters;
   Mesh_3_criteria criteria(p::edge_size = size, p::facet_angle = 25, p::facet_size = size,
@@ -224,6 +240,9 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
     CGAL::exude_mesh_3(c3t3, p::sliver_bound = o.sliver_bound, p::time_limit = 0);
   }
   m = repair_c3t3_manifoldness(c3t3, info);
+  // the surface is one patch for Mesh_3 (its curves come as polylines): the patches are
+  // the regions between the protected feature edges
+  segment_boundary_patches(m);
   info.seconds_optimisation += timer.time();
   if(!info.check.valid)
     throw Error(MESHING_FAILED, soup.name + ": the tet mesh from Mesh_3 is not valid: " + info.check.summary());
@@ -243,8 +262,10 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
   Tetrahedralization_info& info = info_ptr ? *info_ptr : local;
   if(!(o.tet_size > 0) || !(o.tet_size <= 1))
     throw Error(INVALID_ARGUMENT, "tet size must be in (0, 1] (relative to the bounding-box diagonal)");
-  if(!(o.feature_angle >= 0) || !(o.feature_angle <= 180))
-    throw Error(INVALID_ARGUMENT, "feature angle must be in [0, 180] degrees");
+  if(!(o.feature_angle > 0) || !(o.feature_angle < 180))
+    throw Error(INVALID_ARGUMENT, "feature angle must be in (0, 180) degrees");
+  if(!(o.feature_scale > 0) || !(o.feature_scale <= 1))
+    throw Error(INVALID_ARGUMENT, "feature scale must be in (0, 1] (relative to the bounding-box diagonal)");
   if(!(o.sliver_bound >= 0) || !(o.sliver_bound < 90))
     throw Error(INVALID_ARGUMENT, "sliver bound must be in [0, 90) degrees");
 
