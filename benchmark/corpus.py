@@ -40,12 +40,12 @@ SHAPES = ["cube", "box-with-hole", "cylinder", "torus"]
 
 
 def models():
+    """(name, path relative to the repository root, where hexmesh runs)"""
     out = [("shape:" + s, "shape:" + s) for s in SHAPES]
     for folder in ("data", os.path.join("data", "corpus")):
-        d = os.path.join(ROOT, folder)
-        for f in sorted(os.listdir(d)):
+        for f in sorted(os.listdir(os.path.join(ROOT, folder))):
             if f.endswith(".off"):
-                out.append((f[:-4], os.path.join(d, f)))
+                out.append((f[:-4], os.path.join(folder, f)))
     return out
 
 
@@ -68,7 +68,7 @@ def machine():
 def run(cmd, timeout):
     """Runs cmd; returns (exit code or None on timeout, seconds, peak MiB of the process)."""
     start = time.monotonic()
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True, cwd=ROOT)
     timer = threading.Timer(timeout, lambda: os.killpg(p.pid, signal.SIGKILL))
     timer.start()
     _, status, usage = os.wait4(p.pid, 0)
@@ -219,12 +219,12 @@ def main():
                     help="file whose corpus section is replaced ('' for none)")
     ap.add_argument("--work", default="", help="keep the outputs in this folder")
     a = ap.parse_args(argv)
-    a.hexmesh = os.path.join(a.build, "bin", "hexmesh")
+    a.hexmesh = os.path.join(os.path.abspath(a.build), "bin", "hexmesh")
     if not os.access(a.hexmesh, os.X_OK):
         sys.exit("corpus.py: %s not found (build first: scripts/test.sh)" % a.hexmesh)
     chosen = [m for m in models() if not a.models or m[0].replace("shape:", "") in a.models.split(",")
               or m[0] in a.models.split(",")]
-    work = a.work or tempfile.mkdtemp(prefix="hm_corpus_")
+    work = os.path.abspath(a.work or tempfile.mkdtemp(prefix="hm_corpus_"))
     os.makedirs(work, exist_ok=True)
     rows = [None] * len(chosen)
     lock = threading.Lock()
@@ -246,7 +246,9 @@ def main():
         t.start()
     for t in threads:
         t.join()
-    command = "benchmark/corpus.py" + (" " + " ".join(argv) if argv else "") + (" -- " + " ".join(extra) if extra else "")
+    # the options that change results (not where the build or the outputs are)
+    shown = ["--timeout %g" % a.timeout] + (["--models " + a.models] if a.models else [])
+    command = "benchmark/corpus.py " + " ".join(shown) + (" -- " + " ".join(extra) if extra else "")
     L = ["## Corpus: every model at the default options", "",
          "- date: %s; command: `%s` (time limit %d s per model, %d at once)" % (
              datetime.date.today().isoformat(), command, a.timeout, max(1, a.jobs)),
