@@ -89,7 +89,7 @@ struct Prepared
 static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
                         const HM::Correction_options& co = HM::Correction_options(),
                         double feature_angle = HM::Tetrahedralization_options().feature_angle,
-                        bool separate = true)
+                        bool separate = true, bool split_spanning = true)
 {
   Prepared p;
   p.mesh = HM::tetrahedralize(surface, HM::parameters::tet_size(tet_size).feature_angle(feature_angle));
@@ -97,7 +97,9 @@ static Prepared prepare(const HM::Triangle_soup& surface, double tet_size,
   HM::compute_frame_field(p.mesh);
   HM::compute_matchings(p.mesh);
   p.graph = HM::correct_singularities(p.mesh, co);
-  if(separate) HM::separate_singular_lines(p.mesh, p.graph); // as run_pipeline() does
+  // as run_pipeline() does
+  if(split_spanning) HM::split_boundary_spanning_edges(p.mesh, p.graph);
+  if(separate) HM::separate_singular_lines(p.mesh, p.graph);
   HM::straighten_singular_lines(p.mesh, p.graph);
   return p;
 }
@@ -657,8 +659,36 @@ static void test_rounding_without_collapse()
   HM_CHECK_EQ(chk.flipped_cells, 0L);
 }
 
+// The torus's tet mesh has cells with their four corners on the boundary, which the
+// boundary planes pin flat; after the splits of the interior edges of such cells none is
+// pinned, no line is tied to a boundary plane, and the map is valid.
+static void test_boundary_spanning_splits()
+{
+  const HM::Triangle_soup torus = HM::make_analytic_shape("torus");
+  Prepared before = prepare(torus, 0.03, HM::Correction_options(), 30., true, false);
+  HM::Map_info b;
+  const double h = 0.05 * before.mesh.bbox_diagonal();
+  HM::compute_integer_grid_map(before.mesh, before.graph, HM::parameters::hex_size(h), &b);
+  Prepared p = prepare(torus, 0.03);
+  HM::Map_info info;
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+  std::cout << "torus: pinned " << b.pinned_cells << " without the splits, " << info.pinned_cells << " with them ("
+            << p.mesh.cells.size() - before.mesh.cells.size() << " cells more); flipped " << info.flipped_cells
+            << std::endl;
+  HM_CHECK(b.pinned_cells > 0); // the configuration the test is about
+  HM_CHECK_EQ(info.pinned_cells, 0L);
+  HM_CHECK_EQ(info.tied_lines, 0L);
+  HM_CHECK_EQ(info.flipped_cells, 0L);
+  HM_CHECK(HM::check_tetrahedral_mesh(p.mesh).valid);
+  check_exact(p.mesh, p.graph, map, "torus, split");
+  // no cell is left with its four corners on the boundary and an interior edge to split
+  HM::Singularity_graph g = p.graph;
+  HM_CHECK_EQ(HM::split_boundary_spanning_edges(p.mesh, g), std::size_t(0));
+}
+
 int main()
 {
+  test_boundary_spanning_splits();
   test_rounding_without_collapse();
   test_local_stiffening();
   test_separation();

@@ -69,6 +69,8 @@ struct Map_options
   int straighten_iterations = 20;
   /// `run_pipeline()` applies `separate_singular_lines()` before the straightening
   bool separate_lines = true;
+  /// `run_pipeline()` applies `split_boundary_spanning_edges()` before those
+  bool split_boundary_spanning = true;
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -212,6 +214,16 @@ Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Si
 /// singular edges stay the same; `graph` is recomputed for the new vertices.  A split that
 /// would invert a cell is skipped.  Returns the number of splits.
 CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& mesh, Singularity_graph& graph);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// splits, at its midpoint, every interior edge that is not singular of the cells whose four
+/// corners are on the boundary.  Such a cell's coordinates are all fixed by boundary planes
+/// where its corners' patches share an axis: the constraints can make it flat whatever the
+/// solve (`Map_info::pinned_cells`).  The midpoint of such an edge is an interior vertex,
+/// free in the map.  Matchings and frames are kept (`split_edge()`);
+/// `graph` is recomputed if anything was split.  A split that would invert a cell is
+/// skipped.  Returns the number of splits.
+CGAL_HM_INLINE std::size_t split_boundary_spanning_edges(Tetrahedral_mesh& mesh, Singularity_graph& graph);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// straightens the interior singular polylines before the map: a singular edge must map to

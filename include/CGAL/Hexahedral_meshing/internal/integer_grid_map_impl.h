@@ -198,9 +198,10 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   {
     Map_candidate u;
     u.y = best.y;
-    const Untangling_info ui = untangle_continuous_map(E, pinned, options.untangling_iterations, u.y);
-    u.energy = E.evaluate(u.y, u.par);
-    count_map_orientation(u.par, u.flipped, u.degenerate, nullptr);
+    u.par = best.par;
+    u.flipped = info.flipped_cells_continuous;
+    u.degenerate = info.degenerate_cells_continuous;
+    const Untangling_info ui = untangle_continuous_map(m, E, pinned, options.untangling_iterations, u);
     info.continuous_min_det = ui.min_det_before;
     info.untangled_min_det = ui.min_det_after;
     info.continuous_untangling_iterations = ui.lbfgs_iterations;
@@ -235,7 +236,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   info.seconds_integer_search = timer.time();
   timer.reset();
   if(options.round && repairs && best.flipped > 0 && options.untangling_iterations > 0)
-    untangle_rounded_map(E, options.untangling_iterations, best, info);
+    untangle_rounded_map(m, E, options.untangling_iterations, best, info);
   info.seconds_untangling = timer.time();
   copy_candidate_counts(best, info);
 
@@ -278,6 +279,48 @@ CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& m, Singular
           const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
           if(!std::binary_search(singular.begin(), singular.end(), e)) todo.push_back(e);
         }
+  std::sort(todo.begin(), todo.end());
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  if(todo.empty()) return 0;
+  Vertex_cell_index index(m);
+  std::size_t splits = 0;
+  for(const auto& e : todo)
+    if(split_edge(m, e[0], e[1], &index) >= 0) ++splits;
+  if(splits > 0) graph = compute_singularity_graph(m);
+  return splits;
+}
+
+CGAL_HM_INLINE std::size_t split_boundary_spanning_edges(Tetrahedral_mesh& m, Singularity_graph& graph)
+{
+  const std::vector<char> on_boundary = internal::boundary_vertex_flags(m);
+  std::vector<std::array<int, 2> > singular;
+  for(const Singular_edge& e : graph.edges)
+    singular.push_back({{(std::min)(e.vertices[0], e.vertices[1]), (std::max)(e.vertices[0], e.vertices[1])}});
+  std::sort(singular.begin(), singular.end());
+  // the boundary edges: those of boundary facets
+  std::vector<std::array<int, 2> > surface;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+      {
+        const std::array<int, 3> f = m.facet(int(c), i);
+        for(int k = 0; k < 3; ++k)
+          surface.push_back({{(std::min)(f[k], f[(k + 1) % 3]), (std::max)(f[k], f[(k + 1) % 3])}});
+      }
+  std::sort(surface.begin(), surface.end());
+  std::vector<std::array<int, 2> > todo;
+  for(const auto& t : m.cells)
+  {
+    if(!(on_boundary[t[0]] && on_boundary[t[1]] && on_boundary[t[2]] && on_boundary[t[3]])) continue;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        {
+          const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
+          if(!std::binary_search(surface.begin(), surface.end(), e) &&
+             !std::binary_search(singular.begin(), singular.end(), e))
+            todo.push_back(e);
+        }
+  }
   std::sort(todo.begin(), todo.end());
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   if(todo.empty()) return 0;

@@ -37,13 +37,14 @@ inline std::vector<std::vector<int> > cells_of_variables(const Map_variables& X,
   return var_cells;
 }
 
-// the continuous variables of the cells within `rings` facet rings of the flipped ones
+// the `movable` variables of the cells within `rings` facet rings of the flipped ones
 // (`reduced`, numbered from 0; a variable that more than `cap` cells share -- a patch's
 // translation -- stays fixed, freeing it would bring in its whole patch) and every cell that
 // has one of them (`assembled`, sorted); returns their number
-inline int local_stiffening_region(const Tetrahedral_mesh& m, const Map_variables& X,
-                                   const std::vector<std::vector<int> >& var_cells, const std::vector<char>& bad,
-                                   int rings, std::size_t cap, std::vector<int>& reduced, std::vector<int>& assembled)
+inline int local_region(const Tetrahedral_mesh& m, const Map_variables& X,
+                        const std::vector<std::vector<int> >& var_cells, const std::vector<char>& bad, int rings,
+                        std::size_t cap, const std::vector<char>& movable, std::vector<int>& reduced,
+                        std::vector<int>& assembled)
 {
   const int nc = int(m.number_of_cells());
   std::vector<int> ring_of(nc, -1), region;
@@ -62,7 +63,7 @@ inline int local_stiffening_region(const Tetrahedral_mesh& m, const Map_variable
         for(int k = X.start[v]; k < X.start[v + 1]; ++k)
         {
           const int x = X.terms[k].var;
-          if(reduced[x] < 0 && !X.integer[x] && var_cells[x].size() <= cap) reduced[x] = nred++;
+          if(reduced[x] < 0 && movable[x] && var_cells[x].size() <= cap) reduced[x] = nred++;
         }
       }
   std::vector<char> in_assembly(nc, 0);
@@ -91,6 +92,8 @@ inline void stiffen_map(const Tetrahedral_mesh& m, const Map_energy& E, int roun
   const std::size_t shared_cap = 256;
   const std::vector<std::vector<int> > var_cells = cells_of_variables(X, nc, shared_cap);
   std::vector<int> reduced(nfree), assembled;
+  std::vector<char> continuous(nfree, 0);
+  for(int k = 0; k < nfree; ++k) continuous[k] = !X.integer[k];
   std::vector<double> weights(nc, 1.);
   std::vector<char> bad(nc, 0);
   Sparse_cholesky global_chol;
@@ -117,7 +120,7 @@ inline void stiffen_map(const Tetrahedral_mesh& m, const Map_energy& E, int roun
       std::fill(reduced.begin(), reduced.end(), -1);
       int nred = 0;
       if(local)
-        nred = local_stiffening_region(m, X, var_cells, bad, rings, shared_cap, reduced, assembled);
+        nred = local_region(m, X, var_cells, bad, rings, shared_cap, continuous, reduced, assembled);
       else
         for(int k = 0; k < nfree; ++k)
           if(!X.integer[k]) reduced[k] = nred++;
@@ -184,10 +187,11 @@ inline void search_integer_steps(const Map_energy& E, const Integer_solutions& s
 // the cells `inactive` flags (those the constraints make flat whatever the variables)
 inline Untangling_problem map_untangling_problem(const Map_energy& E, const std::vector<double>& y,
                                                  const std::vector<char>& free_variable, std::vector<int>& variables,
-                                                 const std::vector<char>* inactive = nullptr)
+                                                 const std::vector<char>* inactive = nullptr,
+                                                 const std::vector<int>* cells = nullptr)
 {
   const Map_variables& X = *E.X;
-  const int nc = E.cells();
+  const int nc = cells ? int(cells->size()) : E.cells();
   std::vector<int> index(X.free, -1);
   variables.clear();
   for(int k = 0; k < X.free; ++k)
@@ -205,8 +209,9 @@ inline Untangling_problem map_untangling_problem(const Map_energy& E, const std:
   up.active.assign(nc, 1);
   std::vector<Term> ex;
   double ec;
-  for(int c = 0; c < nc; ++c)
+  for(int k = 0; k < nc; ++k)
   {
+    const int c = cells ? (*cells)[k] : k;
     std::array<bool, 3> fixed_axis = {{true, true, true}};
     std::array<double, 3> value = {{0, 0, 0}};
     for(int l = 0; l < 4; ++l)
@@ -227,41 +232,104 @@ inline Untangling_problem map_untangling_problem(const Map_energy& E, const std:
         if(int(up.var.size()) > up.start.back() || (l > 0 && ec != value[d])) fixed_axis[d] = false;
         value[d] = ec;
       }
-    if(fixed_axis[0] || fixed_axis[1] || fixed_axis[2] || (inactive && (*inactive)[c])) up.active[c] = 0;
-    up.G[c] = E.grads[c] * E.targets[c].inverse();
-    up.weight[c] = E.vols[c] / E.total_volume;
+    if(fixed_axis[0] || fixed_axis[1] || fixed_axis[2] || (inactive && (*inactive)[c])) up.active[k] = 0;
+    up.G[k] = E.grads[c] * E.targets[c].inverse();
+    up.weight[k] = E.vols[c] / E.total_volume;
   }
   up.start.push_back(int(up.var.size()));
   return up;
 }
 
+// the untangling restricted to the cells around the flipped ones: the `movable` variables
+// of the cells within `rings` facet rings of them (those shared by more than 256 cells stay
+// fixed) and every cell that has one of them; the result is kept if it flips fewer cells.
+// A few flipped cells in a large mesh cost a small problem instead of the whole one
+inline bool untangle_region(const Tetrahedral_mesh& m, const Map_energy& E,
+                            const std::vector<std::vector<int> >& var_cells, const std::vector<char>& movable,
+                            const std::vector<char>* inactive, int rings, int iterations, Map_candidate& best,
+                            long& lbfgs_iterations)
+{
+  const Map_variables& X = *E.X;
+  std::vector<char> bad(E.cells(), 0);
+  long fl, dg;
+  count_map_orientation(best.par, fl, dg, &bad);
+  std::vector<int> reduced(X.free, -1), cells;
+  const int n = local_region(m, X, var_cells, bad, rings, 256, movable, reduced, cells);
+  if(n == 0) return false;
+  std::vector<char> free_variable(X.free, 0);
+  for(int k = 0; k < X.free; ++k) free_variable[k] = reduced[k] >= 0;
+  std::vector<int> vars;
+  const Untangling_problem up = map_untangling_problem(E, best.y, free_variable, vars, inactive, &cells);
+  std::vector<double> yc(vars.size());
+  for(std::size_t k = 0; k < vars.size(); ++k) yc[k] = best.y[vars[k]];
+  lbfgs_iterations += untangle_map(up, yc, iterations).lbfgs_iterations;
+  Map_candidate k;
+  k.y = best.y;
+  for(std::size_t j = 0; j < vars.size(); ++j) k.y[vars[j]] = yc[j];
+  assess_map(E, k);
+  if(k.flipped >= best.flipped) return false;
+  best = std::move(k);
+  return true;
+}
+
+// local untangling, in regions of 2, 4, 8 and 16 facet rings around the flipped cells (each
+// pass from the best map so far, with a quarter of the iterations); the callers then
+// untangle the whole map if cells are still flipped
+inline void untangle_locally(const Tetrahedral_mesh& m, const Map_energy& E, const std::vector<char>& movable,
+                             const std::vector<char>* inactive, int iterations, Map_candidate& best, long& lbfgs)
+{
+  const std::vector<std::vector<int> > var_cells = cells_of_variables(*E.X, E.cells(), 256);
+  for(int rings = 2; rings <= 16 && best.flipped > 0; rings *= 2)
+    untangle_region(m, E, var_cells, movable, inactive, rings, (std::max)(1, iterations / 4), best, lbfgs);
+}
+
 // the continuous map (integers still free) untangled: every reduced variable moves and every
 // constraint -- transitions, boundary planes, singular lines -- holds by construction (the
 // elimination); the cells the constraints make flat (`pinned`) are left out
-inline Untangling_info untangle_continuous_map(const Map_energy& E, const std::vector<char>& pinned, int iterations,
-                                               std::vector<double>& y)
+inline Untangling_info untangle_continuous_map(const Tetrahedral_mesh& m, const Map_energy& E,
+                                               const std::vector<char>& pinned, int iterations, Map_candidate& u)
 {
   const std::vector<char> all(E.X->free, 1);
+  long lbfgs = 0;
+  untangle_locally(m, E, all, &pinned, iterations, u, lbfgs);
+  Untangling_info info;
+  info.lbfgs_iterations = int(lbfgs);
+  if(u.flipped == 0) return info;
+  std::vector<double>& y = u.y;
   std::vector<int> vars;
   const Untangling_problem up = map_untangling_problem(E, y, all, vars, &pinned);
   const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
   const int budget = int(std::min<long>(iterations, std::max(1L, 30000000L / active)));
   std::vector<double> yc(vars.size());
   for(std::size_t k = 0; k < vars.size(); ++k) yc[k] = y[vars[k]];
-  const Untangling_info ui = untangle_map(up, yc, budget);
+  std::vector<double> y0 = y;
+  info = untangle_map(up, yc, budget);
+  info.lbfgs_iterations += int(lbfgs);
   for(std::size_t k = 0; k < vars.size(); ++k) y[vars[k]] = yc[k];
-  return ui;
+  Map_candidate k;
+  k.y = y;
+  assess_map(E, k);
+  if(k.flipped < u.flipped) u = std::move(k);
+  else y = y0;
+  return info;
 }
 
 // untangling: the quadratic energy does not resist inversion; with the integers kept, the
 // continuous variables minimise a barrier energy that does (map_untangling.h).  The budget
 // shrinks on large meshes: at most ~3e7 cell evaluations (about 10 s here), so that a map
 // that cannot be untangled does not cost minutes
-inline void untangle_rounded_map(const Map_energy& E, int iterations, Map_candidate& best, Map_info& info)
+inline void untangle_rounded_map(const Tetrahedral_mesh& m, const Map_energy& E, int iterations, Map_candidate& best,
+                                 Map_info& info)
 {
   const Map_variables& X = *E.X;
   std::vector<char> continuous(X.free, 0);
   for(int k = 0; k < X.free; ++k) continuous[k] = !X.integer[k];
+  const long before = best.flipped;
+  long lbfgs = 0;
+  untangle_locally(m, E, continuous, nullptr, iterations, best, lbfgs);
+  info.untangling_iterations = lbfgs;
+  info.untangled_cells = before - best.flipped;
+  if(best.flipped == 0) return;
   std::vector<int> cont_vars;
   const Untangling_problem up = map_untangling_problem(E, best.y, continuous, cont_vars);
   std::vector<double> yc(cont_vars.size());
@@ -269,16 +337,13 @@ inline void untangle_rounded_map(const Map_energy& E, int iterations, Map_candid
   const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
   const int budget = int(std::min<long>(iterations, std::max(1L, 30000000L / active)));
   const Untangling_info ui = untangle_map(up, yc, budget);
-  info.untangling_iterations = ui.lbfgs_iterations;
+  info.untangling_iterations += ui.lbfgs_iterations;
   Map_candidate k;
   k.y = best.y;
   for(std::size_t j = 0; j < cont_vars.size(); ++j) k.y[cont_vars[j]] = yc[j];
   assess_map(E, k);
-  if(k.flipped < best.flipped)
-  {
-    info.untangled_cells = best.flipped - k.flipped;
-    best = std::move(k);
-  }
+  if(k.flipped < best.flipped) best = std::move(k);
+  info.untangled_cells = before - best.flipped;
 }
 
 } // namespace internal

@@ -254,6 +254,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     {
       Map_options mo = o.map;
       mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
+      if(mo.split_boundary_spanning)
+        rep.details.emplace_back("map_boundary_spanning_splits",
+                                 double(split_boundary_spanning_edges(r.tets, r.singularities_after)));
       if(mo.separate_lines)
         rep.details.emplace_back("map_separation_splits",
                                  double(separate_singular_lines(r.tets, r.singularities_after)));
@@ -261,6 +264,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
         rep.details.emplace_back("map_straightening_moves",
                                  double(straighten_singular_lines(r.tets, r.singularities_after,
                                                                   mo.straighten_iterations)));
+      // the splits above add cells: the report describes the mesh the map is on
+      rep.tets = long(r.tets.number_of_cells());
+      rep.tet_vertices = long(r.tets.number_of_vertices());
       r.map = compute_integer_grid_map(r.tets, r.singularities_after, mo, &r.map_info);
       const Map_info& mi = r.map_info;
       rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
