@@ -205,13 +205,17 @@ def main():
             check(rep["map"] is not None and peak <= memory_scale * est + memory_extra, "%s: peak %.0f MiB within the estimate %.0f MiB" % (model, peak, est))
             if rep["map"] is not None and rep["map"]["flipped_cells"] > 0:
                 # a failed map's message follows the cause: singular lines pinning cells (named,
-                # and no repair spent on them), or sizes to try
+                # and no repair spent on them), a continuous map that already folds (the field
+                # is not meshable there), or sizes to try
                 d = rep["details"]
                 lines = d["map_pinning_lines"]
-                check(code == 3 and ("singular lines" in rep["errors"][0]) == (lines > 0) and
-                      ("try a smaller" in rep["errors"][0]) == (lines == 0) and
-                      ("pinned flat" in rep["errors"][0]) == (d["map_pinned_cells"] > 0),
-                      "%s: failed map's error fits its %d pinning lines: %s" % (model, lines, rep["errors"][0]))
+                folds = lines == 0 and d["map_flipped_cells_untangled"] > 0
+                err = rep["errors"][0]
+                check(code == 3 and ("reach the surface" in err) == (lines > 0) and
+                      ("continuous map" in err) == folds and
+                      ("try a smaller" in err) == (lines == 0 and not folds) and
+                      ("pinned flat" in err) == (d["map_pinned_cells"] > 0),
+                      "%s: failed map's error fits its %d pinning lines: %s" % (model, lines, err))
                 if lines > 0:
                     check(d["map_untangling_iterations"] == 0 and d["map_stiffening_rounds"] == 0,
                           "%s: lines pin cells: repairs skipped: %s" % (model, rep["errors"][0]))

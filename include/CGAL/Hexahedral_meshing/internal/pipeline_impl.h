@@ -44,6 +44,111 @@ inline void check_memory(const std::string& what, double bytes, double limit_byt
                                    " MiB available (" + remedy + ", or --max-memory MIB to change the limit)");
 }
 
+// the map's figures in the report's details
+inline void report_map(Report& rep, const Map_info& mi, double hex_size)
+{
+  const std::pair<const char*, double> figures[] = {
+    {"map_hex_size", hex_size},
+    {"map_vertex_copies", double(mi.vertex_copies)},
+    {"map_constraints", double(mi.constraints)},
+    {"map_redundant_constraints", double(mi.redundant_constraints)},
+    {"map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints)},
+    {"map_degenerate_cells", double(mi.degenerate_cells)},
+    {"map_flipped_cells_continuous", double(mi.flipped_cells_continuous)},
+    {"map_degenerate_cells_continuous", double(mi.degenerate_cells_continuous)},
+    {"map_flipped_cells_untangled", double(mi.flipped_cells_untangled)},
+    {"map_degenerate_cells_untangled", double(mi.degenerate_cells_untangled)},
+    {"map_continuous_min_det", mi.continuous_min_det},
+    {"map_untangled_min_det", mi.untangled_min_det},
+    {"map_continuous_untangling_iterations", double(mi.continuous_untangling_iterations)},
+    {"map_continuous_untangling_seconds", mi.seconds_continuous_untangling},
+    {"map_pinned_cells", double(mi.pinned_cells)},
+    {"map_pinning_lines", double(mi.pinning_lines)},
+    {"map_tied_lines", double(mi.tied_lines)},
+    {"map_separation_guards", double(mi.separation_guards)},
+    {"map_guarded_roundings", double(mi.guarded_roundings)},
+    {"map_collapsed_cells_plain", double(mi.collapsed_cells_plain)},
+    {"map_collapsed_cells_guarded", double(mi.collapsed_cells_guarded)},
+    {"map_stiffening_rounds", double(mi.stiffening_rounds)},
+    {"map_local_stiffening_rounds", double(mi.local_stiffening_rounds)},
+    {"map_integer_search_moves", double(mi.integer_search_moves)},
+    {"map_untangling_iterations", double(mi.untangling_iterations)},
+    {"map_untangled_cells", double(mi.untangled_cells)},
+    {"map_untangling_seconds", mi.seconds_untangling},
+    {"map_energy_continuous", mi.energy_continuous},
+    {"map_energy", mi.energy},
+    {"map_parameter_volume", mi.parameter_volume},
+    {"map_factor_seconds", mi.seconds_factor},
+    {"map_assembly_seconds", mi.seconds_assembly},
+    {"map_system_nonzeros", double(mi.system_nonzeros)},
+    {"map_elimination_seconds", mi.seconds_elimination},
+    {"map_rounding_seconds", mi.seconds_rounding},
+    {"map_stiffening_seconds", mi.seconds_stiffening},
+    {"map_integer_search_seconds", mi.seconds_integer_search}};
+  for(const auto& f : figures) rep.details.emplace_back(f.first, f.second);
+}
+
+// up to three vertex positions, "(x y z), ..."
+inline std::string positions(const Tetrahedral_mesh& m, const std::vector<int>& vertices)
+{
+  std::ostringstream where;
+  where.precision(3);
+  const std::size_t shown = (std::min)(vertices.size(), std::size_t(3));
+  for(std::size_t k = 0; k < shown; ++k)
+  {
+    const Point_3& p = m.points[vertices[k]];
+    where << (k ? ", " : "") << "(" << p.x() << " " << p.y() << " " << p.z() << ")";
+  }
+  return where.str();
+}
+
+// why the map has flipped cells, in words a user can act on: lines that pin cells flat
+// (which no size or repair cures), a continuous map that already folds (the field is not
+// meshable there), or a rounding the repairs could not mend
+inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mesh& m, bool repair_when_pinned)
+{
+  const std::string flipped = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding";
+  const std::string tied =
+    mi.tied_lines > 0 ? "; " + std::to_string(mi.tied_lines) + " interior singular lines lie in a boundary plane "
+                        "whatever the solve, e.g. through " + positions(m, mi.tied_line_vertices)
+                      : std::string();
+  if(mi.pinning_lines > 0 && !repair_when_pinned)
+    return flipped + "; " + std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints whatever "
+           "the rounding, so no repair was tried: " + std::to_string(mi.pinning_lines) + " interior singular lines "
+           "pass through them, which reach the surface at " + std::to_string(mi.pinning_line_ends.size()) +
+           " vertices with their axis tangent to it (crease vertices or smooth vertices without angle defect), "
+           "e.g. at " + positions(m, mi.pinning_line_ends) + ", and so lie in a boundary plane in parameter space" +
+           tied + "; hexmesh writes the map to PREFIX.map.vtk";
+  if(mi.flipped_cells_untangled > 0)
+    return flipped + "; the continuous map (integers free) already folds (" +
+           std::to_string(mi.flipped_cells_continuous) + " flipped cells, " +
+           std::to_string(mi.flipped_cells_untangled) + " after untangling" +
+           (mi.pinned_cells > 0 ? ", " + std::to_string(mi.pinned_cells) + " cells pinned flat by the constraints"
+                                : std::string()) +
+           "): the frame field's singular lines are not meshable there, whatever the rounding" + tied +
+           "; hexmesh writes the map to PREFIX.map.vtk";
+  return flipped + ", stiffening and untangling (" +
+         (mi.pinned_cells > 0 ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints; "
+                              : std::string()) +
+         "try a smaller --hex-size or a finer --tet-size)";
+}
+
+// the feature curves' figures in the report
+inline void report_feature_curves(Report& rep, const Feature_curve_info& fc)
+{
+  rep.details.emplace_back("feature_candidate_edges", double(fc.candidate_edges));
+  rep.details.emplace_back("feature_tessellation_edges", double(fc.tessellation_edges));
+  rep.details.emplace_back("feature_curves", double(fc.curves_kept));
+  rep.details.emplace_back("feature_curves_dropped", double(fc.curves_dropped));
+  rep.details.emplace_back("feature_curve_edges", double(fc.feature_edges));
+  rep.details.emplace_back("feature_curve_seconds", fc.seconds);
+  if(fc.curves_dropped > 0)
+    rep.warnings.push_back(std::to_string(fc.curves_dropped) + " feature curves shorter than a hex edge with a free "
+                           "end were not protected (" + std::to_string(fc.tessellation_edges) + " of the " +
+                           std::to_string(fc.candidate_edges) + " edges sharper than the feature angle are facets "
+                           "of a tessellated smooth surface)");
+}
+
 } // namespace internal
 
 CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
@@ -88,18 +193,7 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       Tetrahedralization_options to = o.tetrahedralization;
       to.feature_scale = o.hex_size; // the features that matter at the scale of a hex
       r.tets = tetrahedralize(soup, to, &info);
-      const Feature_curve_info& fc = info.feature_curve_info;
-      rep.details.emplace_back("feature_candidate_edges", double(fc.candidate_edges));
-      rep.details.emplace_back("feature_tessellation_edges", double(fc.tessellation_edges));
-      rep.details.emplace_back("feature_curves", double(fc.curves_kept));
-      rep.details.emplace_back("feature_curves_dropped", double(fc.curves_dropped));
-      rep.details.emplace_back("feature_curve_edges", double(fc.feature_edges));
-      rep.details.emplace_back("feature_curve_seconds", fc.seconds);
-      if(fc.curves_dropped > 0)
-        rep.warnings.push_back(std::to_string(fc.curves_dropped) + " feature curves shorter than a hex edge with a free "
-                               "end were not protected (" + std::to_string(fc.tessellation_edges) + " of the " +
-                               std::to_string(fc.candidate_edges) + " edges sharper than the feature angle are facets "
-                               "of a tessellated smooth surface)");
+      internal::report_feature_curves(rep, info.feature_curve_info);
       rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
       r.surface = info.meshed_surface;
       rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
@@ -271,74 +365,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       const Map_info& mi = r.map_info;
       rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
                            mi.free_variables, mi.rounding_steps, mi.seconds};
-      rep.details.emplace_back("map_hex_size", mo.hex_size);
-      rep.details.emplace_back("map_vertex_copies", double(mi.vertex_copies));
-      rep.details.emplace_back("map_constraints", double(mi.constraints));
-      rep.details.emplace_back("map_redundant_constraints", double(mi.redundant_constraints));
-      rep.details.emplace_back("map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints));
-      rep.details.emplace_back("map_degenerate_cells", double(mi.degenerate_cells));
-      rep.details.emplace_back("map_flipped_cells_continuous", double(mi.flipped_cells_continuous));
-      rep.details.emplace_back("map_degenerate_cells_continuous", double(mi.degenerate_cells_continuous));
-      rep.details.emplace_back("map_flipped_cells_untangled", double(mi.flipped_cells_untangled));
-      rep.details.emplace_back("map_degenerate_cells_untangled", double(mi.degenerate_cells_untangled));
-      rep.details.emplace_back("map_continuous_min_det", mi.continuous_min_det);
-      rep.details.emplace_back("map_untangled_min_det", mi.untangled_min_det);
-      rep.details.emplace_back("map_continuous_untangling_iterations", double(mi.continuous_untangling_iterations));
-      rep.details.emplace_back("map_continuous_untangling_seconds", mi.seconds_continuous_untangling);
-      rep.details.emplace_back("map_pinned_cells", double(mi.pinned_cells));
-      rep.details.emplace_back("map_pinning_lines", double(mi.pinning_lines));
-      rep.details.emplace_back("map_tied_lines", double(mi.tied_lines));
-      rep.details.emplace_back("map_separation_guards", double(mi.separation_guards));
-      rep.details.emplace_back("map_guarded_roundings", double(mi.guarded_roundings));
-      rep.details.emplace_back("map_collapsed_cells_plain", double(mi.collapsed_cells_plain));
-      rep.details.emplace_back("map_collapsed_cells_guarded", double(mi.collapsed_cells_guarded));
-      rep.details.emplace_back("map_stiffening_rounds", double(mi.stiffening_rounds));
-      rep.details.emplace_back("map_local_stiffening_rounds", double(mi.local_stiffening_rounds));
-      rep.details.emplace_back("map_integer_search_moves", double(mi.integer_search_moves));
-      rep.details.emplace_back("map_untangling_iterations", double(mi.untangling_iterations));
-      rep.details.emplace_back("map_untangled_cells", double(mi.untangled_cells));
-      rep.details.emplace_back("map_untangling_seconds", mi.seconds_untangling);
-      rep.details.emplace_back("map_energy_continuous", mi.energy_continuous);
-      rep.details.emplace_back("map_energy", mi.energy);
-      rep.details.emplace_back("map_parameter_volume", mi.parameter_volume);
-      rep.details.emplace_back("map_factor_seconds", mi.seconds_factor);
-      rep.details.emplace_back("map_assembly_seconds", mi.seconds_assembly);
-      rep.details.emplace_back("map_system_nonzeros", double(mi.system_nonzeros));
-      rep.details.emplace_back("map_elimination_seconds", mi.seconds_elimination);
-      rep.details.emplace_back("map_rounding_seconds", mi.seconds_rounding);
-      rep.details.emplace_back("map_stiffening_seconds", mi.seconds_stiffening);
-      rep.details.emplace_back("map_integer_search_seconds", mi.seconds_integer_search);
+      internal::report_map(rep, mi, mo.hex_size);
       if(mi.flipped_cells > 0)
-      {
-        // the message depends on the cause: cells the constraints alone make flat come
-        // from singular lines lying in a boundary plane, which no size or repair cures
-        std::string message;
-        if(mi.pinning_lines > 0 && !mo.repair_when_pinned)
-        {
-          std::ostringstream where;
-          where.precision(3);
-          const std::size_t shown = (std::min)(mi.pinning_line_ends.size(), std::size_t(3));
-          for(std::size_t k = 0; k < shown; ++k)
-          {
-            const Point_3& p = r.tets.points[mi.pinning_line_ends[k]];
-            where << (k ? ", " : "") << "(" << p.x() << " " << p.y() << " " << p.z() << ")";
-          }
-          message = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding; " +
-                    std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints whatever the "
-                    "rounding, so no repair was tried: " + std::to_string(mi.pinning_lines) +
-                    " interior singular lines pass through them, which reach the surface at " +
-                    std::to_string(mi.pinning_line_ends.size()) + " vertices with their axis tangent to it (crease "
-                    "vertices or smooth vertices without angle defect), e.g. at " + where.str() +
-                    ", and so lie in a boundary plane in parameter space; hexmesh writes the map to PREFIX.map.vtk";
-        }
-        else
-          message = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding, "
-                    "stiffening and untangling (" +
-                    (mi.pinned_cells > 0 ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints; "
-                                         : std::string()) +
-                    "try a smaller --hex-size or a finer --tet-size)";
-        throw Error(MAP_FAILED, "integer-grid map: " + message);
-      }
+        throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, mo.repair_when_pinned));
       finish_stage(STAGE_MAP, timer.time(),
                    std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
                      " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +
