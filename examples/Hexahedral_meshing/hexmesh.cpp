@@ -1,7 +1,8 @@
 // hexmesh: the command line of the Hexahedral_meshing package.
 //
-//   hexmesh [INPUT] [-o PREFIX] [--tet-size R] [--hex-size R] [--feature-angle DEG]
-//           [--repair] [--stop-after STAGE] [--threads N] [--quiet]
+//   hexmesh [INPUT] [-o|--output PREFIX] [--tet-size R] [--hex-size R] [--feature-angle DEG]
+//           [--repair] [--frames FILE] [--diffusion-steps N] [--stop-after STAGE]
+//           [--threads N] [--resmoothing M] [--max-memory MIB] [--quiet] [-h|--help]
 //
 // Exit codes: 0 success, 2 bad input or options (message on stderr, no file written),
 // 3 no valid hex mesh (the report is still written, with the reason).

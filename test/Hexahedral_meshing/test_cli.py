@@ -16,6 +16,7 @@ Usage: test_cli.py HEXMESH BAD_INPUT_DIR DATA_DIR [MEMORY_SCALE [MEMORY_EXTRA_MI
   meshed with it.
 """
 import json
+import re
 import os
 import shutil
 import subprocess
@@ -74,6 +75,15 @@ def main():
         # --- options
         r = run(hexmesh, ["--help"], work)
         check(r.returncode == 0 and "Usage" in r.stdout and "--stop-after" in r.stdout, "--help")
+        # the help and the README's synopsis name the same options
+        help_options = set(re.findall(r"(?m)^\s+(?:-\w, )?(--[a-z-]+)", r.stdout))
+        with open(os.path.join(data_dir, "..", "README.md")) as f:
+            readme = f.read()
+        synopsis = readme.split("hexmesh [INPUT]", 1)[1].split("```", 1)[0]
+        readme_options = set(re.findall(r"--[a-z-]+", synopsis))
+        check(len(help_options) >= 12 and help_options == readme_options,
+              "--help and README synopsis: only in the help %s, only in the README %s" % (
+                  sorted(help_options - readme_options), sorted(readme_options - help_options)))
         for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
                      ["--hex-size", "-1"], ["--feature-angle", "400"], ["--feature-angle", "0"], ["--feature-angle", "180"], ["--stop-after", "never"],
                      ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"],
