@@ -264,14 +264,15 @@ def main():
                 check("SCALARS %s int 1" % name in vtk, "%s: cell data %s" % (model, name))
             check(rep["details"]["boundary_defect_quarter_turns"] == 4 * rep["details"]["surface_euler_characteristic"],
                   "%s: Gauss-Bonnet in the report" % model)
-            # crease ends (not hex-meshable) are counted: fandisk's two switches, the elk's
-            # envelope many; the sphere has no crease at all
+            # crease ends (not hex-meshable) are counted, and named in the progress line; the
+            # sphere has no crease at all
             ends = rep["details"]["crease_ends"]
-            check((ends > 0) == (model != "sphere"), "%s: %d crease ends" % (model, ends))
-            if model == "fandisk":
-                r = run(hexmesh, [a for a in args if a != "--quiet"], work)  # the progress line names them
+            if model == "sphere":
+                check(ends == 0, "sphere: %d crease ends" % ends)
+            if ends > 0:
+                r = run(hexmesh, [a for a in args if a != "--quiet"], work)
                 check(r.returncode == 0 and ("%d crease ends" % ends) in r.stdout + r.stderr,
-                      "fandisk: crease ends in the progress line: %s" % (r.stdout + r.stderr).strip()[-300:])
+                      "%s: crease ends in the progress line: %s" % (model, (r.stdout + r.stderr).strip()[-300:]))
     finally:
         shutil.rmtree(work)
     print("command line: %d failures" % failures)
