@@ -240,8 +240,32 @@ static void test_feature_curves()
     HM_CHECK(m.points[e[0]].z() == m.points[e[1]].z() && (m.points[e[0]].z() == 0. || m.points[e[0]].z() == 1.));
 }
 
+// Sizes from the shape: the corpus's triceratops has horns and legs thinner than a few tets
+// of the default size, which merged in a uniform mesh (its boundary lost its topology).  The
+// sizing field refines them: the tet mesh keeps the surface's Euler characteristic, the
+// sizes went below the default where the solid is thin, and the estimate made before
+// meshing bounds the count.  An estimate over a given maximum is refused before meshing.
+static void test_sizes_from_shape()
+{
+  const HM::Triangle_soup tri = HM::IO::read_surface(data_dir + "/corpus/triceratops.off");
+  HM::Tetrahedralization_options o;
+  HM::Tetrahedralization_info info;
+  const HM::Tetrahedral_mesh m = HM::tetrahedralize(tri, o, &info);
+  const HM::Tetrahedral_mesh_check c = HM::check_tetrahedral_mesh(m);
+  std::cout << "triceratops: " << m.cells.size() << " tets (estimated " << info.estimated_tets << "), smallest size "
+            << info.smallest_tet_size << ", chi " << c.euler_characteristic << std::endl;
+  HM_CHECK(c.valid);
+  HM_CHECK_EQ(c.euler_characteristic, info.surface.euler_characteristic);
+  HM_CHECK(info.smallest_tet_size < o.tet_size);
+  HM_CHECK(info.smallest_tet_size >= o.minimum_tet_size);
+  HM_CHECK(double(m.cells.size()) <= info.estimated_tets);
+  o.maximum_tets = 0.5 * info.estimated_tets;
+  HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
+}
+
 int main()
 {
+  test_sizes_from_shape();
   test_feature_curves();
   test_analytic_shapes();
   test_models();

@@ -30,8 +30,16 @@ namespace Hexahedral_meshing {
 /// Options of `tetrahedralize()`; each has a named parameter of the same name.
 struct Tetrahedralization_options
 {
-  /// target tet edge length, relative to the bounding-box diagonal of the surface
+  /// target tet edge length, relative to the bounding-box diagonal of the surface: the
+  /// largest; where the solid is thinner or a gap narrower than 2.5 times it, the tets are
+  /// 0.4 times that width (growing by half the distance away from it)
   double tet_size = 0.03;
+  /// the smallest tet edge length those sizes may ask for, relative to the diagonal (the
+  /// lower bound that keeps the tet count finite)
+  double minimum_tet_size = 0.005;
+  /// refuse (`Error(INPUT_TOO_LARGE)`) before meshing when the estimated number of tets
+  /// exceeds this (0: no limit); `run_pipeline()` sets it from the memory limit
+  double maximum_tets = 0;
   /// sharp-feature threshold in degrees, in (0, 180): an edge is a candidate crease if its
   /// two triangle normals differ by more than this (`detect_feature_curves()`).  30 rather
   /// than CGAL's usual 60: a crease between 120 and 150 degrees that is left unprotected
@@ -66,6 +74,9 @@ struct Tetrahedralization_info
   std::vector<std::string> log;
   /// number of Mesh_3 feature edges protected
   std::size_t feature_polylines = 0;
+  /// the smallest tet size the sizing field asked for, relative to the diagonal, and the
+  /// number of tets estimated from it before meshing
+  double smallest_tet_size = 0, estimated_tets = 0;
   /// the feature curves of the meshed surface (kept and dropped) and their figures
   std::vector<Feature_curve> feature_curves;
   Feature_curve_info feature_curve_info;

@@ -192,6 +192,9 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       Tetrahedralization_info info;
       Tetrahedralization_options to = o.tetrahedralization;
       to.feature_scale = o.hex_size; // the features that matter at the scale of a hex
+      // the sizes from the shape refine thin parts: their estimate is checked before meshing
+      if(std::isfinite(memory_limit))
+        to.maximum_tets = (std::max)(1., (memory_limit - pipeline_base_bytes) / pipeline_bytes_per_tet);
       r.tets = tetrahedralize(soup, to, &info);
       internal::report_feature_curves(rep, info.feature_curve_info);
       rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
@@ -199,6 +202,8 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
       rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
       rep.details.emplace_back("surface_euler_characteristic", double(info.surface.euler_characteristic));
       rep.details.emplace_back("mesh_3_seconds", info.seconds_mesh_3);
+      rep.details.emplace_back("tet_size_smallest", info.smallest_tet_size);
+      rep.details.emplace_back("estimated_tets_graded", info.estimated_tets);
       rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
     }
     else if(IO::is_volume_mesh_file(input))

@@ -8,6 +8,8 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_TETRAHEDRALIZE_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
+#include <CGAL/Hexahedral_meshing/memory_estimate.h>
 
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -216,9 +218,21 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   }
 
   namespace p = CGAL::parameters;
-  Mesh_3_criteria criteria(p::edge_size = size, p::facet_angle = 25, p::facet_size = size,
-                           p::facet_distance = 0.1 * size, p::cell_radius_edge_ratio = 3,
-                           p::cell_size = size);
+  // sizes from the shape: below `tet_size` where the solid is thin or a gap narrow, down to
+  // `minimum_tet_size` (relative), so that Mesh_3 keeps the surface's topology
+  const double smallest = (std::min)(size, o.minimum_tet_size * diag);
+  const Thickness_sizing sizing(soup, size, smallest);
+  info.smallest_tet_size = sizing.smallest_size() / diag;
+  info.estimated_tets = estimate_number_of_tets(soup, o.tet_size) + sizing.additional_tets();
+  if(o.maximum_tets > 0 && info.estimated_tets > o.maximum_tets)
+    throw Error(INPUT_TOO_LARGE, soup.name + ": about " + std::to_string(long(info.estimated_tets)) +
+                                   " tets (tet size " + std::to_string(o.tet_size) + ", down to " +
+                                   std::to_string(info.smallest_tet_size) + " at its thin parts) are more than the "
+                                   "memory limit allows (" + std::to_string(long(o.maximum_tets)) +
+                                   "); use a larger --tet-size, or --max-memory MIB to change the limit");
+  const auto distance = [sizing](const Point_3& q, int, const Mesh_3_domain::Index&) { return 0.1 * sizing(q); };
+  Mesh_3_criteria criteria(p::edge_size = sizing, p::facet_angle = 25, p::facet_size = sizing,
+                           p::facet_distance = distance, p::cell_radius_edge_ratio = 3, p::cell_size = sizing);
   // Mesh_3 draws from the default generator too; seed it for determinism.
   CGAL::get_default_random() = CGAL::Random(o.random_seed);
   CGAL::Real_timer timer;
