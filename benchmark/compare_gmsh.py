@@ -22,12 +22,13 @@ import datetime
 import json
 import math
 import os
-import platform
 import re
 import shutil
 import subprocess
 import sys
 import time
+
+from benchmark_common import machine  # benchmark/ is on the path when run as a script
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
@@ -39,7 +40,7 @@ MODELS = [("cube", "shape:cube", []), ("box-with-hole", "shape:box-with-hole", [
           ("fandisk", os.path.join(ROOT, "data", "fandisk.off"), []),
           ("elk", os.path.join(ROOT, "data", "elk.off"), ["--repair"])]
 STAGES = ["tets", "field", "singularities", "correction", "map", "hexes"]
-# the paper's Table 2 (tets, map minutes) and scaled Jacobians (min, mean) as issue 6 quotes them;
+# the paper's Table 2 (tets, map minutes) and scaled Jacobians (min, mean) as its Table 2 gives them;
 # tet sizes chosen here to reach its tet counts
 PAPER_RUNS = [("torus", "shape:torus", [], 0.019, dict(tets=30000, map_min=0.5)),
               ("sphere", os.path.join(ROOT, "data", "sphere.off"), [], 0.0175, dict(tets=80000, map_min=1.5, sj=(0.757, 0.976))),
@@ -144,21 +145,6 @@ def failure(rep):
     if m:
         return "correction: %s compound edges left" % m.group(1)
     return err[:60]
-
-
-def machine():
-    cpu = platform.processor()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-        with open("/proc/meminfo") as f:
-            mem = int(f.readline().split()[1]) / 2 ** 20
-    except OSError:
-        mem = float("nan")
-    return "%s, %d cores, %.0f GiB, %s" % (cpu, os.cpu_count(), mem, platform.platform())
 
 
 def fmt(x, d=3):
@@ -425,10 +411,10 @@ def main():
                  "default hex size 0.05 and, on the curved models, at a finer one (the torus meets the 2e-3 distance "
                  "goal at hex size 0.018 with tet size 0.015, 1.93e-3 in `test_hexes`; the bundled sphere is a "
                  "coarse polyhedron whose vertices the quads cut, see the manual).  The paper's figures are those "
-                 "of its Table 2 (map time on its machine) and its scaled Jacobians as quoted in issue 6; Li et al. "
+                 "of its Table 2 (map time on its machine) and its scaled Jacobians; Li et al. "
                  "2012's figures are not stored here.  "
-                 "Distance: Hausdorff distance to the input surface over the bounding-box diagonal.  Goals "
-                 "(issue 6): no inverted hex, SJ min >= 0.3, mean >= 0.95; (issue 5): map >= 30x faster than the paper.\n")
+                 "Distance: Hausdorff distance to the input surface over the bounding-box diagonal.  The package's goals: "
+                 "no inverted hex, SJ min >= 0.3, mean >= 0.95, and a map at least 30 times faster than the paper's.\n")
         L.append("| model | tets | hex size | hexes | SJ min / mean | paper SJ min / mean | dihedral min / max (deg) "
                  "| edge ratio mean | distance | regular vertices | " + " | ".join("%s s" % st for st in STAGES) +
                  " | paper map s | peak MiB | result |")

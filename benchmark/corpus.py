@@ -20,7 +20,6 @@ import argparse
 import datetime
 import json
 import os
-import platform
 import re
 import shutil
 import signal
@@ -29,6 +28,8 @@ import sys
 import tempfile
 import threading
 import time
+
+from benchmark_common import machine  # benchmark/ is on the path when run as a script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = "<!-- corpus table: benchmark/corpus.py writes from here -->"
@@ -47,22 +48,6 @@ def models():
             if f.endswith(".off"):
                 out.append((f[:-4], os.path.join(folder, f)))
     return out
-
-
-def machine():
-    cpu = platform.processor()
-    mem = float("nan")
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-        with open("/proc/meminfo") as f:
-            mem = int(f.readline().split()[1]) / 2 ** 20
-    except OSError:
-        pass
-    return "%s, %d cores, %.0f GiB, %s" % (cpu, os.cpu_count(), mem, platform.platform())
 
 
 def run(cmd, timeout):

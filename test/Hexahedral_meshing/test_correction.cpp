@@ -1,4 +1,4 @@
-// Tests of the singularity correction (issue 4): the atomic operation as a property,
+// Tests of the singularity correction: the atomic operation as a property,
 // hand-built configurations (a zigzag staircase, two crossing sheets that make a compound
 // edge, a compound loop that cannot be split), the corrected models, operation counts, and
 // the singularity graph update the fix steps use (against whole builds).

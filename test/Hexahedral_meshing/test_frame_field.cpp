@@ -1,4 +1,4 @@
-// Tests of the frame field, the matchings and the singularity graph (issue 3):
+// Tests of the frame field, the matchings and the singularity graph:
 // conventions on random frames, hand-derived singularity counts on the analytic shapes,
 // Gauss-Bonnet on every model, no dangling interior singular line, boundary alignment,
 // determinism.

@@ -1,4 +1,4 @@
-// Tests of hex extraction and post-processing (issue 6): the cube gives exactly n^3 perfect
+// Tests of hex extraction and post-processing: the cube gives exactly n^3 perfect
 // hexes with its boundary on the box, the box with a hole, the cylinder, the torus and the
 // sphere valid meshes, the hex count matches the parameter volume, and extraction does not
 // depend on the cell order.
@@ -180,7 +180,7 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
   HM_CHECK_EQ(chk.euler_characteristic, euler);
   HM_CHECK(r.report.quality && r.report.quality->sj_min > 0);
   HM_CHECK(std::abs(double(r.hexes.hexes.size()) - r.map_info.parameter_volume) <= 0.1 * r.map_info.parameter_volume);
-  // the distance goal of the issue (2e-3 of the diagonal), where the hexes are fine enough
+  // the package's distance goal (2e-3 of the diagonal), where the hexes are fine enough
   // for the curvature
   if(max_hausdorff > 0) HM_CHECK(r.report.quality->hausdorff_rel <= max_hausdorff);
   std::cout << input << ": " << r.tets.number_of_cells() << " tets, " << r.hexes.hexes.size() << " hexes, SJ min "

@@ -1,4 +1,4 @@
-// Tests of the integer-grid map (issue 5): exact affine map on a cube, exact transitions,
+// Tests of the integer-grid map: exact affine map on a cube, exact transitions,
 // boundary and singularity constraints after sanitisation on every model, the cut of genus-1
 // shapes, tree alignment keeping edge classes, determinism.
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
@@ -189,7 +189,7 @@ static void check_classes_kept(const HM::Tetrahedral_mesh& m, const HM::Integer_
 
 static void test_models()
 {
-  // name, surface, tet size, must the map have no flipped cell (the issue's list, where it
+  // name, surface, tet size, must the map have no flipped cell (where it
   // holds today; see the manual for the others)
   struct Model { std::string name; HM::Triangle_soup surface; double tet_size; bool no_flip; };
   std::vector<Model> models = {

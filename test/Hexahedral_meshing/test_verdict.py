@@ -180,7 +180,7 @@ def main():
     if len(sys.argv) > 2:
         hexmesh = os.path.abspath(sys.argv[2])
         # the last two at sizes fine enough for their curvature: there they must meet the
-        # quality goals of the issue (no inverted hex, SJ min >= 0.3 and mean >= 0.95 by VTK,
+        # the package's quality goals (no inverted hex, SJ min >= 0.3 and mean >= 0.95 by VTK,
         # Hausdorff distance <= 2e-3 of the diagonal); at hex size 0.05 the torus has 5 hexes
         # around its tube and a chord error of 1.4e-2
         runs = (("shape:box-with-hole", [], False), ("shape:cylinder", ["--hex-size", "0.05"], False),

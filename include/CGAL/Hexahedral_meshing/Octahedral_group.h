@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The chiral octahedral group (DESIGN.md §3): the 24 rotations mapping the unit cube onto
+// The chiral octahedral group (the manual's "Conventions"): the 24 rotations mapping the unit cube onto
 // itself, i.e. the signed 3x3 permutation matrices of determinant +1.
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_OCTAHEDRAL_GROUP_H
@@ -31,7 +31,7 @@ public:
   static constexpr int order = 24;
   static constexpr Element identity = 0;
 
-  /// The five conjugacy classes and what they mean for an edge type (DESIGN.md §3).
+  /// The five conjugacy classes and what they mean for an edge type (the manual's "Conventions").
   enum Class
   {
     IDENTITY = 0,          ///< trace 3: regular edge
@@ -85,7 +85,7 @@ public:
         return g;
     return -1;
   }
-  /// `R_st = argmin_R ||F_t - F_s R||_F` over the group (DESIGN.md §4).  Ties go to the
+  /// `R_st = argmin_R ||F_t - F_s R||_F` over the group (the manual's "Conventions").  Ties go to the
   /// smallest index, so the result is deterministic.
   static Element closest(const Eigen::Matrix3d& F_s, const Eigen::Matrix3d& F_t)
   {

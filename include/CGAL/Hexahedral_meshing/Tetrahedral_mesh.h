@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The compact tetrahedral mesh every stage works on (DESIGN.md §2), its validity checks
+// The compact tetrahedral mesh every stage works on (the manual's "Introduction"), its validity checks
 // and the clean-up applied to tet meshes that come from files or from the user.
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_TETRAHEDRAL_MESH_H
@@ -51,13 +51,13 @@ public:
 
   /// per-cell frame (columns U, V, W), filled by the frame-field stage
   std::vector<Eigen::Matrix3d> frames;
-  /// per-cell matchings `R_{c, neighbors[c][i]}` (DESIGN.md §4); kept mutually inverse
+  /// per-cell matchings `R_{c, neighbors[c][i]}` (the manual's "Conventions"); kept mutually inverse
   /// by `set_matching()`.  On a boundary facet the entry is the matching into a ghost
   /// cell outside (identity until the correction changes it): the facet's constrained
   /// parameter axis is then `matchings[c][i]` applied to its normal axis (see
   /// `parameter_normal_axis()`), and it enters the types of the facet's surface edges.
   std::vector<std::array<Matching, 4> > matchings;
-  /// per boundary facet, the frame axis along its outward normal (DESIGN.md §4):
+  /// per boundary facet, the frame axis along its outward normal (the manual's "Conventions"):
   /// `2 * k + (sign < 0)` for axis k of `frames[c]`; -1 on interior facets
   std::vector<std::array<std::int8_t, 4> > normal_axes;
 
@@ -218,6 +218,15 @@ namespace internal {
 CGAL_HM_INLINE void complete_boundary_annotations(Tetrahedral_mesh& m);
 
 inline Eigen::Vector3d eigen_point(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+
+// 1 for the vertices of feature edges and for the feature corners
+inline std::vector<char> feature_vertex_flags(const Tetrahedral_mesh& m)
+{
+  std::vector<char> feature(m.points.size(), 0);
+  for(const auto& f : m.feature_edges) feature[f[0]] = feature[f[1]] = 1;
+  for(int v : m.feature_corners) feature[v] = 1;
+  return feature;
+}
 
 // 1 for the vertices of boundary facets.  The adjacency must be built.
 inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Stage 1: a smooth boundary-aligned frame field, one frame per cell (DESIGN.md §5).
+// Stage 1: a smooth boundary-aligned frame field, one frame per cell (the manual's "Frame Field").
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_FRAME_FIELD_H
 #define CGAL_HEXAHEDRAL_MESHING_FRAME_FIELD_H

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Stage 5 (paper §6, last part; DESIGN.md §8): the hexahedra of an integer-grid map.
+// Stage 5 (paper §6, last part): the hexahedra of an integer-grid map.
 // Integer points (hex vertices) and half-integer points (hex centres) are found in every
 // cell with exact predicates in parameter space and identified with their copies in the
 // neighbouring cells through the transitions; each hex is built by walking from its centre

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Hex-mesh validity and quality (DESIGN.md §8 output checks, §9 metrics).
+// Hex-mesh validity and quality (the manual's "Hex Quality and Validity").
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_HEX_QUALITY_H
 #define CGAL_HEXAHEDRAL_MESHING_HEX_QUALITY_H
@@ -55,7 +55,7 @@ struct Hex_mesh_check
 CGAL_HM_INLINE Hex_mesh_check check_hex_mesh(const Hex_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// Quality figures of a hex mesh (DESIGN.md §9).  Angles in degrees.
+/// Quality figures of a hex mesh (the manual's "Hex Quality and Validity").  Angles in degrees.
 struct Hex_quality
 {
   std::size_t hexes = 0, vertices = 0;

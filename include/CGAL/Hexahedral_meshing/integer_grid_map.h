@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Stage 4 (paper §6; DESIGN.md §7): the corrected frame field becomes a seamless
+// Stage 4 (paper §6): the corrected frame field becomes a seamless
 // integer-grid map.  Frames are re-expressed along a dual spanning tree, the mesh is cut
 // open into one ball, the transitions, boundary and singularity constraints are eliminated
 // by substitution, the energy is minimised with one sparse Cholesky factorisation, and the
@@ -53,8 +53,10 @@ struct Map_options
   int integer_search_passes = 2;
   /// if cells are still flipped: L-BFGS iterations (at most) of the untangling, which
   /// minimises a barrier energy (Garanzha et al. 2021) in the continuous variables with
-  /// the integers kept; the result is kept if fewer cells are flipped (0: none).  Above
-  /// 10k cells the budget shrinks to 3e7 / cells iterations (about 10 s on one core)
+  /// the integers kept; each result is kept if fewer cells are flipped (0: none).  It runs
+  /// locally first, in regions of 2, 4, 8 and 16 facet rings around the flipped cells with
+  /// a quarter of this each, then on the whole map with this budget, which above 10k cells
+  /// shrinks to 3e7 / cells iterations (about 10 s on one core)
   int untangling_iterations = 3000;
   /// untangle the continuous map (integers still free) when it has flipped cells, with the
   /// same barrier energy and budget as `untangling_iterations`; every constraint is kept

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Local refinement of the compact mesh by edge midpoint splits (DESIGN.md §2): every cell
+// Local refinement of the compact mesh by edge midpoint splits (the manual's "Introduction"): every cell
 // around the edge is split in two, split facets keep their matching (and boundary patch
 // and normal axis), the new facets get the identity; frames are copied to both halves.
 

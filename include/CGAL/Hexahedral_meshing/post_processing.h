@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Stage 6 (paper §7; DESIGN.md §9): the extracted hexes are snapped to the input surface
+// Stage 6 (paper §7): the extracted hexes are snapped to the input surface
 // and its feature curves, then the vertices (interior, on faces, on feature curves) are
 // smoothed and optimised where that raises the scaled Jacobians around them.  (The paper
 // used Mesquite, not available here.)

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Stage 3, the contribution of the paper (§5; DESIGN.md §6.2-§6.4): the inadmissible parts
+// Stage 3, the contribution of the paper (§5; the manual's "Singularity Correction"): the inadmissible parts
 // of the singularity graph are corrected by changing matchings -- zigzag removal, compound
 // split by local refinement -- and the frames are re-smoothed with the corrected matchings
 // fixed.
@@ -22,7 +22,7 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 
 /// \ingroup PkgHexahedralMeshingRef
-/// the atomic operation (DESIGN.md §6.2): replaces the matching `R` of facet i of cell c by
+/// the atomic operation (the manual's "Singularity Correction"): replaces the matching `R` of facet i of cell c by
 /// `Q R` (on the neighbour, `R^-1 Q^-1`).  The types of the facet's three edges -- oriented
 /// counter-clockwise about c -> neighbour, i.e. in the order of `Tetrahedral_mesh::facet()`,
 /// and expressed in c -- are multiplied on the left by Q; no other edge changes.  On a
@@ -57,7 +57,7 @@ struct Correction_options
   /// surface ties every line of its network to the boundary plane there, which flattens the
   /// cells between them in the map
   bool push_nodes = true;
-  /// re-smooth the frames with the corrected matchings fixed (§6.4)
+  /// re-smooth the frames with the corrected matchings fixed (the paper's §5.4)
   bool resmooth = true;
   /// Gauss-Seidel by default: the same hexes and quality (scaled Jacobians within 0.012) on
   /// the bundled models as the paper's Gauss-Newton, 5-13 times faster (see the manual)
@@ -171,7 +171,7 @@ CGAL_HM_INLINE std::size_t split_compound_edges(Tetrahedral_mesh& mesh, long* ce
 CGAL_HM_INLINE std::size_t relabel_boundary_facets(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// re-smooths `mesh.frames` with the matchings fixed (§5.4, DESIGN.md §6.4).  The energy is
+/// re-smooths `mesh.frames` with the matchings fixed (§5.4; the manual's "Singularity Correction").  The energy is
 /// sum_facets w ||F_t - F_s R_st||^2 (w = area / centroid distance) plus the boundary alignment
 /// lambda ||F a - n||^2 of each boundary facet's parameter normal axis a.  (1) Linear least
 /// squares over unconstrained 3x3 frames: three right-hand sides of one sparse SPD system,

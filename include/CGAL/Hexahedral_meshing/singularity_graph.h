@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Stage 2: matchings, boundary normal axes and the complete singularity graph, internal
-// and surface (DESIGN.md §4, §6.1; the paper's §4, eq. 5 and 6).
+// and surface (the manual's "Conventions"; the paper's §4, eq. 5 and 6).
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_SINGULARITY_GRAPH_H
 #define CGAL_HEXAHEDRAL_MESHING_SINGULARITY_GRAPH_H
@@ -85,7 +85,7 @@ struct Singular_vertex
 
 /// \ingroup PkgHexahedralMeshingRef
 /// Two singular edges p-x and x-q in one facet, of equal types w.r.t. `cell` when read
-/// as the path p -> x -> q (DESIGN.md §6.1).
+/// as the path p -> x -> q (the manual's "Matchings and Singularity Graph").
 struct Zigzag
 {
   int cell = -1, facet = -1;
@@ -139,7 +139,7 @@ struct Singularity_graph
 /// \ingroup PkgHexahedralMeshingRef
 /// computes the singularity graph of `mesh` from its frames, matchings and normal axes
 /// (see `compute_matchings()`): the type of every interior edge (holonomy around it,
-/// DESIGN.md §4) and of every boundary edge (the fan closed by the hinge rotation and the
+/// the manual's "Conventions") and of every boundary edge (the fan closed by the hinge rotation and the
 /// one of the four transitions that keep the normal axes that makes the type closest to
 /// admissible, the frames' alignment among equals, paper eq. 6), the angle defect
 /// of every boundary vertex, the zigzags and the polylines.  Deterministic.
@@ -153,7 +153,7 @@ CGAL_HM_INLINE Octahedral_group::Element edge_type(const Tetrahedral_mesh& mesh,
 namespace internal {
 // whether p -> x -> q, two edges of a facet of cell c (`surface_*`: whether each is a
 // surface edge), is a zigzag: both singular with equal types w.r.t. c, and not an interior
-// edge with a feature edge (DESIGN.md §6.1; the graph's and the relabelling's rule)
+// edge with a feature edge (the graph's and the relabelling's rule)
 CGAL_HM_INLINE bool is_zigzag(const Tetrahedral_mesh& mesh, int p, int x, int q, int c, bool surface_px, bool surface_xq);
 // per vertex: whether an interior singular line may end there -- a smooth boundary vertex
 // (on no feature edge) with an admissible angle defect, where the line's axis is normal to

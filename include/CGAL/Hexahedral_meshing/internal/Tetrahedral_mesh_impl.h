@@ -28,7 +28,7 @@ inline int sort3(std::array<int, 3>& t)
   return parity;
 }
 
-// Compressed vertex -> cells incidence (derived on demand, DESIGN.md §2).
+// Compressed vertex -> cells incidence (derived on demand).
 struct Vertex_cells
 {
   std::vector<int> offsets, cells;

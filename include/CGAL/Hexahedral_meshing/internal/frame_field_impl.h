@@ -158,50 +158,59 @@ CGAL_HM_INLINE void evaluate_frame_field(const Tetrahedral_mesh& m, Frame_field_
   info.misalignment_max_deg = mx;
 }
 
-CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_options& o, Frame_field_info* info_ptr)
-{
-  using namespace internal;
-  Frame_field_info local;
-  Frame_field_info& info = info_ptr ? *info_ptr : local;
-  CGAL::Real_timer timer;
-  timer.start();
-  const std::size_t n = m.cells.size();
-  if(n == 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: empty mesh");
-  if(m.neighbors.size() != n) throw Error(INVALID_ARGUMENT, "compute_frame_field: the adjacency is not built");
-  if(!(o.boundary_weight > 0)) throw Error(INVALID_ARGUMENT, "compute_frame_field: boundary weight must be positive");
-  if(o.smoothing_iterations < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of iterations");
-  if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
-  const Frame_geometry g(m);
+namespace internal {
 
-  // --- constraints per cell
-  enum Kind : char { FREE = 0, NORMAL = 1, FEATURE = 2 };
-  std::vector<char> kind(n, FREE);
-  std::vector<int> slot(n, -1);
+// What each cell's frame is held to: nothing, a boundary normal (a circle of frames), or a
+// whole frame (a sharp edge, or boundary facets whose normals disagree); the weight lambda
+enum Frame_constraint_kind : char { FREE_FRAME = 0, NORMAL_FRAME = 1, FEATURE_FRAME = 2 };
+struct Frame_constraints
+{
+  std::vector<char> kind;
+  std::vector<int> slot; // index into circles or hard_frame
   std::vector<SH_normal_circle> circles;
   std::vector<Eigen::Matrix3d> hard_frame;
   std::vector<SH9> hard_q;
-  std::vector<double> lambda(n, 0.);
-  // the normals of the two patches at every feature edge
+  std::vector<double> lambda;
+  // cells in breadth-first order from the constrained ones, each with the cell it was
+  // reached from (-1 for the constrained ones): warm start and projection order
+  std::vector<int> order, parent;
+};
+
+// the normals of the two patches at every feature edge
+inline std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_edge_normals(const Tetrahedral_mesh& m,
+                                                                                      const Frame_geometry& g)
+{
   std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_normals;
-  if(o.align_to_features)
-    for(std::size_t c = 0; c < n; ++c)
-      for(int i = 0; i < 4; ++i)
-        if(m.neighbors[c][i] < 0)
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+      {
+        const std::array<int, 3> f = m.facet(int(c), i);
+        for(int k = 0; k < 3; ++k)
         {
-          const std::array<int, 3> f = m.facet(int(c), i);
-          for(int k = 0; k < 3; ++k)
-          {
-            const int a = f[k], b = f[(k + 1) % 3];
-            if(m.is_feature_edge(a, b)) feature_normals[{{std::min(a, b), std::max(a, b)}}].push_back(g.normal[c][i]);
-          }
+          const int a = f[k], b = f[(k + 1) % 3];
+          if(m.is_feature_edge(a, b)) feature_normals[{{std::min(a, b), std::max(a, b)}}].push_back(g.normal[c][i]);
         }
+      }
+  return feature_normals;
+}
+
+inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_field_options& o)
+{
+  const std::size_t n = m.cells.size();
+  Frame_constraints k;
+  k.kind.assign(n, FREE_FRAME);
+  k.slot.assign(n, -1);
+  k.lambda.assign(n, 0.);
+  std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_normals;
+  if(o.align_to_features) feature_normals = feature_edge_normals(m, g);
   static const int cell_edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   auto add_hard = [&](std::size_t c, const Eigen::Matrix3d& F, double items) {
-    kind[c] = FEATURE;
-    slot[c] = int(hard_frame.size());
-    hard_frame.push_back(F);
-    hard_q.push_back(sh_of_frame(F));
-    lambda[c] = o.boundary_weight * g.scale[c] * items;
+    k.kind[c] = FEATURE_FRAME;
+    k.slot[c] = int(k.hard_frame.size());
+    k.hard_frame.push_back(F);
+    k.hard_q.push_back(sh_of_frame(F));
+    k.lambda[c] = o.boundary_weight * g.scale[c] * items;
   };
   for(std::size_t c = 0; c < n; ++c)
   {
@@ -245,179 +254,193 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
     // thin plate has opposite normals on its two sides), else the frame that fits the
     // two most different normals
     std::size_t ref = 0;
-    for(std::size_t k = 1; k < own.size(); ++k) if(own_area[k] > own_area[ref]) ref = k;
+    for(std::size_t j = 1; j < own.size(); ++j) if(own_area[j] > own_area[ref]) ref = j;
     Eigen::Vector3d avg = Eigen::Vector3d::Zero();
-    for(std::size_t k = 0; k < own.size(); ++k) avg += own_area[k] * (own[k].dot(own[ref]) < 0 ? -own[k] : own[k]);
+    for(std::size_t j = 0; j < own.size(); ++j) avg += own_area[j] * (own[j].dot(own[ref]) < 0 ? -own[j] : own[j]);
     avg.normalize();
     double spread = 1;
     std::size_t far = ref;
-    for(std::size_t k = 0; k < own.size(); ++k)
+    for(std::size_t j = 0; j < own.size(); ++j)
     {
-      const double d = std::abs(own[k].dot(avg));
-      if(d < spread) { spread = d; far = k; }
+      const double d = std::abs(own[j].dot(avg));
+      if(d < spread) { spread = d; far = j; }
     }
     const Eigen::Vector3d axis = own[ref].cross(own[far]);
     if(spread > std::cos(25. * CGAL_PI / 180.) || axis.norm() < 1e-9)
     {
-      kind[c] = NORMAL;
-      slot[c] = int(circles.size());
-      circles.emplace_back(avg);
-      lambda[c] = o.boundary_weight * g.scale[c] * double(own.size());
+      k.kind[c] = NORMAL_FRAME;
+      k.slot[c] = int(k.circles.size());
+      k.circles.emplace_back(avg);
+      k.lambda[c] = o.boundary_weight * g.scale[c] * double(own.size());
     }
     else
       add_hard(c, feature_edge_frame(axis, own), double(own.size()));
   }
-  info.feature_cells = hard_frame.size();
-  info.boundary_cells = circles.size();
-  info.free_cells = n - hard_frame.size() - circles.size();
-
-  // --- breadth-first order from the constrained cells: warm start and projection order
-  std::vector<int> order, parent(n, -2);
-  order.reserve(n);
+  // breadth-first order from the constrained cells
+  k.parent.assign(n, -2);
+  k.order.reserve(n);
   for(std::size_t c = 0; c < n; ++c)
-    if(kind[c] != FREE) { parent[c] = -1; order.push_back(int(c)); }
-  if(order.empty()) { parent[0] = -1; order.push_back(0); } // cannot happen for a closed boundary
-  for(std::size_t k = 0; k < order.size(); ++k)
+    if(k.kind[c] != FREE_FRAME) { k.parent[c] = -1; k.order.push_back(int(c)); }
+  if(k.order.empty()) { k.parent[0] = -1; k.order.push_back(0); } // cannot happen for a closed boundary
+  for(std::size_t j = 0; j < k.order.size(); ++j)
   {
-    const int c = order[k];
+    const int c = k.order[j];
     for(int nb : m.neighbors[c])
-      if(nb >= 0 && parent[nb] == -2) { parent[nb] = c; order.push_back(nb); }
+      if(nb >= 0 && k.parent[nb] == -2) { k.parent[nb] = c; k.order.push_back(nb); }
   }
   for(std::size_t c = 0; c < n; ++c)
-    if(parent[c] == -2) throw Error(INVALID_ARGUMENT, "compute_frame_field: the mesh is not connected");
+    if(k.parent[c] == -2) throw Error(INVALID_ARGUMENT, "compute_frame_field: the mesh is not connected");
+  return k;
+}
 
-  // --- linear least squares in spherical-harmonic space: (L (x) I_9 + B) q = b, by PCG.
-  // The same solver runs the diffusion steps below, (mass M + tau (L + B)) q = M q0 + tau b.
-  std::vector<double> diag(n);
-  const std::vector<double>& vol = g.volume;
-  for(std::size_t c = 0; c < n; ++c) diag[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
-  double mass = 0, tau = 1;
-  auto apply_B = [&](std::size_t c, const SH9& x) -> SH9 {
-    if(kind[c] == FEATURE) return lambda[c] * x;
-    if(kind[c] == NORMAL)
+// The linear system in spherical-harmonic space, (mass M + tau (L + B)) q = mass M q0 +
+// tau b: with mass 0 and tau 1 the least squares (L (x) I_9 + B) q = b, else a diffusion
+// step of time tau.  Solved by block-preconditioned conjugate gradients from `x`.
+class Frame_field_system
+{
+public:
+  Frame_field_system(const Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_constraints& k)
+    : m_(m), g_(g), k_(k), n_(m.cells.size()), diag_(n_)
+  {
+    for(std::size_t c = 0; c < n_; ++c) diag_[c] = g.weight[c][0] + g.weight[c][1] + g.weight[c][2] + g.weight[c][3];
+    b_constraints.resize(n_);
+    for(std::size_t c = 0; c < n_; ++c)
     {
-      const SH_normal_circle& k = circles[slot[c]];
-      const double s = 1. / k.v1.squaredNorm();
-      return lambda[c] * (x - s * (k.v1 * k.v1.dot(x) + k.v2 * k.v2.dot(x)));
+      if(k.kind[c] == FEATURE_FRAME) b_constraints[c] = k.lambda[c] * k.hard_q[k.slot[c]];
+      else if(k.kind[c] == NORMAL_FRAME) b_constraints[c] = apply_B(c, k.circles[k.slot[c]].u);
+      else b_constraints[c] = SH9::Zero();
+    }
+  }
+
+  double mass = 0, tau = 1;
+  std::vector<SH9> b_constraints; // the constraints' right-hand side
+
+  // CG on x with right-hand side b to `tolerance`; returns the iterations
+  int solve(std::vector<SH9>& x, const std::vector<SH9>& b, double tolerance, int max_iterations, double& rel) const
+  {
+    auto apply_A = [&](const std::vector<SH9>& v, std::vector<SH9>& y) {
+      parallel_for_each_index(n_, [&](std::size_t c) {
+        SH9 r = (mass * g_.volume[c] + tau * diag_[c]) * v[c] + tau * apply_B(c, v[c]);
+        for(int i = 0; i < 4; ++i)
+        {
+          const int nb = m_.neighbors[c][i];
+          if(nb >= 0) r -= tau * g_.weight[c][i] * v[nb];
+        }
+        y[c] = r;
+      });
+    };
+    auto precondition = [&](const std::vector<SH9>& r, std::vector<SH9>& z) {
+      parallel_for_each_index(n_, [&](std::size_t c) {
+        const double d = (std::max)(mass * g_.volume[c] + tau * diag_[c], 1e-300);
+        if(k_.kind[c] == FREE_FRAME) z[c] = r[c] / d;
+        else if(k_.kind[c] == FEATURE_FRAME) z[c] = r[c] / (d + tau * k_.lambda[c]);
+        else
+        {
+          const SH_normal_circle& ci = k_.circles[k_.slot[c]];
+          const double s = 1. / ci.v1.squaredNorm();
+          const SH9 perp = s * (ci.v1 * ci.v1.dot(r[c]) + ci.v2 * ci.v2.dot(r[c])); // (I - P) r
+          z[c] = (r[c] - perp) / (d + tau * k_.lambda[c]) + perp / d;
+        }
+      });
+    };
+    auto dot = [&](const std::vector<SH9>& a, const std::vector<SH9>& b2) {
+      return deterministic_sum(n_, [&](std::size_t c) { return a[c].dot(b2[c]); });
+    };
+    return block_conjugate_gradients(x, b, apply_A, precondition, dot, tolerance, max_iterations, &rel);
+  }
+
+private:
+  SH9 apply_B(std::size_t c, const SH9& x) const
+  {
+    if(k_.kind[c] == FEATURE_FRAME) return k_.lambda[c] * x;
+    if(k_.kind[c] == NORMAL_FRAME)
+    {
+      const SH_normal_circle& ci = k_.circles[k_.slot[c]];
+      const double s = 1. / ci.v1.squaredNorm();
+      return k_.lambda[c] * (x - s * (ci.v1 * ci.v1.dot(x) + ci.v2 * ci.v2.dot(x)));
     }
     return SH9::Zero();
-  };
-  auto apply_A = [&](const std::vector<SH9>& x, std::vector<SH9>& y) {
-    parallel_for_each_index(n, [&](std::size_t c) {
-      SH9 r = (mass * vol[c] + tau * diag[c]) * x[c] + tau * apply_B(c, x[c]);
-      for(int i = 0; i < 4; ++i)
-      {
-        const int nb = m.neighbors[c][i];
-        if(nb >= 0) r -= tau * g.weight[c][i] * x[nb];
-      }
-      y[c] = r;
-    });
-  };
-  auto precondition = [&](const std::vector<SH9>& r, std::vector<SH9>& z) {
-    parallel_for_each_index(n, [&](std::size_t c) {
-      const double d = (std::max)(mass * vol[c] + tau * diag[c], 1e-300);
-      if(kind[c] == FREE) z[c] = r[c] / d;
-      else if(kind[c] == FEATURE) z[c] = r[c] / (d + tau * lambda[c]);
-      else
-      {
-        const SH_normal_circle& k = circles[slot[c]];
-        const double s = 1. / k.v1.squaredNorm();
-        const SH9 perp = s * (k.v1 * k.v1.dot(r[c]) + k.v2 * k.v2.dot(r[c])); // (I - P) r
-        z[c] = (r[c] - perp) / (d + tau * lambda[c]) + perp / d;
-      }
-    });
-  };
-  auto dot = [&](const std::vector<SH9>& a, const std::vector<SH9>& b) {
-    return deterministic_sum(n, [&](std::size_t c) { return a[c].dot(b[c]); });
-  };
-  std::vector<SH9> b_constraints(n), b(n), x(n);
-  for(std::size_t c = 0; c < n; ++c)
-  {
-    if(kind[c] == FEATURE) b_constraints[c] = lambda[c] * hard_q[slot[c]];
-    else if(kind[c] == NORMAL) b_constraints[c] = apply_B(c, circles[slot[c]].u);
-    else b_constraints[c] = SH9::Zero();
   }
-  // preconditioned CG from the current x; returns the iterations
-  double tolerance = o.cg_tolerance;
-  auto solve = [&](double& rel) {
-    return block_conjugate_gradients(x, b, apply_A, precondition, dot, tolerance, o.cg_max_iterations, &rel);
-  };
-  b = b_constraints;
-  // warm start: every cell takes the target of the constrained cell it was reached from
-  for(int c : order)
-  {
-    if(kind[c] == FEATURE) x[c] = hard_q[slot[c]];
-    else if(kind[c] == NORMAL) x[c] = sh_of_frame(circles[slot[c]].frame(0.));
-    else x[c] = x[parent[c]];
-  }
-  info.cg_iterations = solve(info.cg_relative_residual);
-  info.seconds_linear = timer.time();
 
-  // --- projection to frames that satisfy their constraint exactly
-  m.frames.assign(n, Eigen::Matrix3d::Identity());
-  std::vector<SH9> q(n);
-  for(int c : order)
+  const Tetrahedral_mesh& m_;
+  const Frame_geometry& g_;
+  const Frame_constraints& k_;
+  std::size_t n_;
+  std::vector<double> diag_;
+};
+
+// every cell's frame from its spherical-harmonic vector x, its constraint exact, in the
+// constraints' order (a free cell's projection starts from `start(c)`), and q its vector
+template <typename Start>
+void project_frames(Tetrahedral_mesh& m, const Frame_constraints& k, const std::vector<SH9>& x, bool keep_hard,
+                    int projection_steps, const Start& start, std::vector<SH9>& q)
+{
+  for(int c : k.order)
   {
-    if(kind[c] == FEATURE) m.frames[c] = hard_frame[slot[c]];
-    else if(kind[c] == NORMAL) m.frames[c] = circles[slot[c]].closest(x[c]);
-    else m.frames[c] = sh_project(x[c], m.frames[parent[c]]);
+    if(k.kind[c] == FEATURE_FRAME)
+    {
+      if(keep_hard) continue;
+      m.frames[c] = k.hard_frame[k.slot[c]];
+    }
+    else if(k.kind[c] == NORMAL_FRAME) m.frames[c] = k.circles[k.slot[c]].closest(x[c]);
+    else m.frames[c] = projection_steps > 0 ? sh_project(x[c], start(c), projection_steps) : sh_project(x[c], start(c));
     q[c] = sh_of_frame(m.frames[c]);
   }
-  double wsum = 0;
-  info.energy_linear = frame_energy(m, g, q, &wsum) / (wsum > 0 ? wsum : 1);
-  info.energy_diffusion = info.energy_linear;
+}
 
-  // --- diffusion and projection (MBO): the linear solution shrinks toward 0 where the
-  // boundary frames disagree, and projecting it puts singularities where it is small.
-  // Diffusing the projected frames for a time tau and projecting again, tau shrinking
-  // from a tenth of the diagonal squared to a few cells, lets the frames' own structure
-  // (unit-norm frames) rather than the linear solution's decay decide.
-  if(o.diffusion_steps > 0)
+// diffusion and projection (MBO): the linear solution shrinks toward 0 where the boundary
+// frames disagree, and projecting it puts singularities where it is small.  Diffusing the
+// projected frames for a time tau and projecting again, tau shrinking from a tenth of the
+// diagonal squared to a few cells, lets the frames' own structure (unit-norm frames)
+// rather than the linear solution's decay decide
+inline void diffuse_frames(Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_constraints& k,
+                           Frame_field_system& S, const Frame_field_options& o, std::vector<SH9>& x,
+                           std::vector<SH9>& q, Frame_field_info& info)
+{
+  const std::size_t n = m.cells.size();
+  double mean_scale = 0;
+  for(std::size_t c = 0; c < n; ++c) mean_scale += g.scale[c];
+  mean_scale /= double(n);
+  const double diagonal = m.bbox_diagonal();
+  const double l0 = 0.1 * diagonal, l1 = 2 * mean_scale;
+  S.mass = 1;
+  // each step is followed by a projection: a loose solve is enough
+  const double tolerance = (std::max)(o.cg_tolerance, 1e-3);
+  std::vector<SH9> b(n);
+  for(int step = 0; step < o.diffusion_steps; ++step)
   {
-    double mean_scale = 0;
-    for(std::size_t c = 0; c < n; ++c) mean_scale += g.scale[c];
-    mean_scale /= double(n);
-    const double diagonal = m.bbox_diagonal();
-    const double l0 = 0.1 * diagonal, l1 = 2 * mean_scale;
-    mass = 1;
-    // each step is followed by a projection: a loose solve is enough
-    tolerance = (std::max)(o.cg_tolerance, 1e-3);
-    for(int k = 0; k < o.diffusion_steps; ++k)
-    {
-      const double t = o.diffusion_steps > 1 ? double(k) / (o.diffusion_steps - 1) : 1.;
-      const double l = l0 * std::pow(l1 / l0, t);
-      tau = l * l;
-      parallel_for_each_index(n, [&](std::size_t c) {
-        b[c] = vol[c] * q[c] + tau * b_constraints[c];
-        x[c] = q[c];
-      });
-      double rel;
-      info.cg_iterations += solve(rel);
-      for(int c : order)
-      {
-        if(kind[c] == FEATURE) continue;
-        if(kind[c] == NORMAL) m.frames[c] = circles[slot[c]].closest(x[c]);
-        else m.frames[c] = sh_project(x[c], m.frames[c], 8); // warm: the current frame is close
-        q[c] = sh_of_frame(m.frames[c]);
-      }
-    }
-    info.energy_diffusion = frame_energy(m, g, q) / (wsum > 0 ? wsum : 1);
+    const double t = o.diffusion_steps > 1 ? double(step) / (o.diffusion_steps - 1) : 1.;
+    const double l = l0 * std::pow(l1 / l0, t);
+    S.tau = l * l;
+    parallel_for_each_index(n, [&](std::size_t c) {
+      b[c] = g.volume[c] * q[c] + S.tau * S.b_constraints[c];
+      x[c] = q[c];
+    });
+    double rel;
+    info.cg_iterations += S.solve(x, b, tolerance, o.cg_max_iterations, rel);
+    // warm: the current frame is close
+    project_frames(m, k, x, true, 8, [&](int c) { return m.frames[c]; }, q);
   }
+}
 
-  // --- nonlinear refinement: Gauss-Seidel sweeps, constraints exact
+// nonlinear refinement: Gauss-Seidel sweeps, constraints exact, until the energy drops by
+// less than 1e-4 of itself
+inline void smooth_frames(Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_constraints& k,
+                          const Frame_field_options& o, double wsum, std::vector<SH9>& q, Frame_field_info& info)
+{
   double energy = info.energy_diffusion;
   for(int sweep = 0; sweep < o.smoothing_iterations; ++sweep)
   {
-    for(int c : order)
+    for(int c : k.order)
     {
-      if(kind[c] == FEATURE) continue;
+      if(k.kind[c] == FEATURE_FRAME) continue;
       SH9 avg = SH9::Zero();
       for(int i = 0; i < 4; ++i)
       {
         const int nb = m.neighbors[c][i];
         if(nb >= 0) avg += g.weight[c][i] * q[nb];
       }
-      if(kind[c] == NORMAL) m.frames[c] = circles[slot[c]].closest(avg);
+      if(k.kind[c] == NORMAL_FRAME) m.frames[c] = k.circles[k.slot[c]].closest(avg);
       else m.frames[c] = sh_project(avg, m.frames[c], 4);
       q[c] = sh_of_frame(m.frames[c]);
     }
@@ -427,6 +450,55 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
     info.smoothing_sweeps = sweep + 1;
     if(converged) break;
   }
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_options& o, Frame_field_info* info_ptr)
+{
+  using namespace internal;
+  Frame_field_info local;
+  Frame_field_info& info = info_ptr ? *info_ptr : local;
+  CGAL::Real_timer timer;
+  timer.start();
+  const std::size_t n = m.cells.size();
+  if(n == 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: empty mesh");
+  if(m.neighbors.size() != n) throw Error(INVALID_ARGUMENT, "compute_frame_field: the adjacency is not built");
+  if(!(o.boundary_weight > 0)) throw Error(INVALID_ARGUMENT, "compute_frame_field: boundary weight must be positive");
+  if(o.smoothing_iterations < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of iterations");
+  if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
+  const Frame_geometry g(m);
+  const Frame_constraints k = frame_constraints(m, g, o);
+  info.feature_cells = k.hard_frame.size();
+  info.boundary_cells = k.circles.size();
+  info.free_cells = n - k.hard_frame.size() - k.circles.size();
+
+  // linear least squares, warm-started: every cell takes the target of the constrained
+  // cell it was reached from
+  Frame_field_system S(m, g, k);
+  std::vector<SH9> x(n);
+  for(int c : k.order)
+  {
+    if(k.kind[c] == FEATURE_FRAME) x[c] = k.hard_q[k.slot[c]];
+    else if(k.kind[c] == NORMAL_FRAME) x[c] = sh_of_frame(k.circles[k.slot[c]].frame(0.));
+    else x[c] = x[k.parent[c]];
+  }
+  info.cg_iterations = S.solve(x, S.b_constraints, o.cg_tolerance, o.cg_max_iterations, info.cg_relative_residual);
+  info.seconds_linear = timer.time();
+
+  // projection to frames that satisfy their constraint exactly
+  m.frames.assign(n, Eigen::Matrix3d::Identity());
+  std::vector<SH9> q(n);
+  project_frames(m, k, x, false, 0, [&](int c) { return m.frames[k.parent[c]]; }, q);
+  double wsum = 0;
+  info.energy_linear = frame_energy(m, g, q, &wsum) / (wsum > 0 ? wsum : 1);
+  info.energy_diffusion = info.energy_linear;
+  if(o.diffusion_steps > 0)
+  {
+    diffuse_frames(m, g, k, S, o, x, q, info);
+    info.energy_diffusion = frame_energy(m, g, q) / (wsum > 0 ? wsum : 1);
+  }
+  smooth_frames(m, g, k, o, wsum, q, info);
   info.seconds_smoothing = timer.time() - info.seconds_linear;
   evaluate_frame_field(m, info);
   info.seconds = timer.time();

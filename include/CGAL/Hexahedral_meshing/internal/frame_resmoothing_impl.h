@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Frame re-smoothing with the corrected matchings fixed (DESIGN.md §6.4), part of
+// Frame re-smoothing with the corrected matchings fixed (the manual's "Singularity Correction"), part of
 // <CGAL/Hexahedral_meshing/singularity_correction.h>: the linear least squares, then
 // either the paper's Gauss-Newton with an orthonormality penalty and a final solve in ZYZ
 // Euler angles, or Gauss-Seidel sweeps of polar projections.

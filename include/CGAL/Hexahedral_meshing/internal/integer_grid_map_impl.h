@@ -258,27 +258,22 @@ inline double tet_shape(const Point_3& a, const Point_3& b, const Point_3& c, co
 }
 } // namespace internal
 
-CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& m, Singularity_graph& graph)
+namespace internal {
+// the singular edges of `graph` as sorted vertex pairs (lower index first)
+inline std::vector<std::array<int, 2> > sorted_singular_edges(const Singularity_graph& graph)
 {
-  std::vector<char> on_line(m.number_of_vertices(), 0);
   std::vector<std::array<int, 2> > singular;
   for(const Singular_edge& e : graph.edges)
-  {
     singular.push_back({{(std::min)(e.vertices[0], e.vertices[1]), (std::max)(e.vertices[0], e.vertices[1])}});
-    if(!e.surface) on_line[e.vertices[0]] = on_line[e.vertices[1]] = 1;
-  }
   std::sort(singular.begin(), singular.end());
-  // the edges to split, as sorted vertex pairs: they stay edges while the others are split
-  // (a split only adds edges to its midpoint, which is on no line)
-  std::vector<std::array<int, 2> > todo;
-  for(const auto& t : m.cells)
-    for(int i = 0; i < 4; ++i)
-      for(int j = i + 1; j < 4; ++j)
-        if(on_line[t[i]] && on_line[t[j]])
-        {
-          const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
-          if(!std::binary_search(singular.begin(), singular.end(), e)) todo.push_back(e);
-        }
+  return singular;
+}
+
+// splits the edges `todo` (vertex pairs, lower index first; repeats allowed) at their
+// midpoints and recomputes `graph` if any was split; returns the number of splits.  The
+// pairs stay edges while the others are split: a split only adds edges to its midpoint
+inline std::size_t split_edges(Tetrahedral_mesh& m, Singularity_graph& graph, std::vector<std::array<int, 2> >& todo)
+{
   std::sort(todo.begin(), todo.end());
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   if(todo.empty()) return 0;
@@ -289,14 +284,32 @@ CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& m, Singular
   if(splits > 0) graph = compute_singularity_graph(m);
   return splits;
 }
+} // namespace internal
+
+CGAL_HM_INLINE std::size_t separate_singular_lines(Tetrahedral_mesh& m, Singularity_graph& graph)
+{
+  std::vector<char> on_line(m.number_of_vertices(), 0);
+  for(const Singular_edge& e : graph.edges)
+    if(!e.surface) on_line[e.vertices[0]] = on_line[e.vertices[1]] = 1;
+  const std::vector<std::array<int, 2> > singular = internal::sorted_singular_edges(graph);
+  // the edges to split: joining two line vertices, not singular themselves (the midpoint is
+  // on no line)
+  std::vector<std::array<int, 2> > todo;
+  for(const auto& t : m.cells)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        if(on_line[t[i]] && on_line[t[j]])
+        {
+          const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
+          if(!std::binary_search(singular.begin(), singular.end(), e)) todo.push_back(e);
+        }
+  return internal::split_edges(m, graph, todo);
+}
 
 CGAL_HM_INLINE std::size_t split_boundary_spanning_edges(Tetrahedral_mesh& m, Singularity_graph& graph)
 {
   const std::vector<char> on_boundary = internal::boundary_vertex_flags(m);
-  std::vector<std::array<int, 2> > singular;
-  for(const Singular_edge& e : graph.edges)
-    singular.push_back({{(std::min)(e.vertices[0], e.vertices[1]), (std::max)(e.vertices[0], e.vertices[1])}});
-  std::sort(singular.begin(), singular.end());
+  const std::vector<std::array<int, 2> > singular = internal::sorted_singular_edges(graph);
   // the boundary edges: those of boundary facets
   std::vector<std::array<int, 2> > surface;
   for(std::size_t c = 0; c < m.cells.size(); ++c)
@@ -314,22 +327,14 @@ CGAL_HM_INLINE std::size_t split_boundary_spanning_edges(Tetrahedral_mesh& m, Si
     if(!(on_boundary[t[0]] && on_boundary[t[1]] && on_boundary[t[2]] && on_boundary[t[3]])) continue;
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j)
-        {
-          const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
-          if(!std::binary_search(surface.begin(), surface.end(), e) &&
-             !std::binary_search(singular.begin(), singular.end(), e))
-            todo.push_back(e);
-        }
+      {
+        const std::array<int, 2> e{{(std::min)(t[i], t[j]), (std::max)(t[i], t[j])}};
+        if(!std::binary_search(surface.begin(), surface.end(), e) &&
+           !std::binary_search(singular.begin(), singular.end(), e))
+          todo.push_back(e);
+      }
   }
-  std::sort(todo.begin(), todo.end());
-  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
-  if(todo.empty()) return 0;
-  Vertex_cell_index index(m);
-  std::size_t splits = 0;
-  for(const auto& e : todo)
-    if(split_edge(m, e[0], e[1], &index) >= 0) ++splits;
-  if(splits > 0) graph = compute_singularity_graph(m);
-  return splits;
+  return internal::split_edges(m, graph, todo);
 }
 
 CGAL_HM_INLINE std::size_t straighten_singular_lines(Tetrahedral_mesh& m, const Singularity_graph& graph, int iterations)

@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The fixed geometric kernel of the package's core (DESIGN.md §2): predicates are exact,
+// The fixed geometric kernel of the package's core (the manual's "Introduction"): predicates are exact,
 // constructions are doubles.
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_KERNEL_H

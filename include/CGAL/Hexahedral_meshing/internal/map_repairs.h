@@ -290,27 +290,26 @@ inline Untangling_info untangle_continuous_map(const Tetrahedral_mesh& m, const 
                                                const std::vector<char>& pinned, int iterations, Map_candidate& u)
 {
   const std::vector<char> all(E.X->free, 1);
+  std::vector<int> vars; // every reduced variable, in order
+  const Untangling_problem up = map_untangling_problem(E, u.y, all, vars, &pinned);
+  Untangling_info info;
+  double md;
+  untangling_energy(up, u.y, 1., nullptr, info.min_det_before);
   long lbfgs = 0;
   untangle_locally(m, E, all, &pinned, iterations, u, lbfgs);
-  Untangling_info info;
+  if(u.flipped > 0)
+  {
+    const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
+    const int budget = int(std::min<long>(iterations, std::max(1L, 30000000L / active)));
+    Map_candidate k;
+    k.y = u.y;
+    lbfgs += untangle_map(up, k.y, budget).lbfgs_iterations;
+    assess_map(E, k);
+    if(k.flipped < u.flipped) u = std::move(k);
+  }
   info.lbfgs_iterations = int(lbfgs);
-  if(u.flipped == 0) return info;
-  std::vector<double>& y = u.y;
-  std::vector<int> vars;
-  const Untangling_problem up = map_untangling_problem(E, y, all, vars, &pinned);
-  const long active = std::max(1L, long(std::count(up.active.begin(), up.active.end(), char(1))));
-  const int budget = int(std::min<long>(iterations, std::max(1L, 30000000L / active)));
-  std::vector<double> yc(vars.size());
-  for(std::size_t k = 0; k < vars.size(); ++k) yc[k] = y[vars[k]];
-  std::vector<double> y0 = y;
-  info = untangle_map(up, yc, budget);
-  info.lbfgs_iterations += int(lbfgs);
-  for(std::size_t k = 0; k < vars.size(); ++k) y[vars[k]] = yc[k];
-  Map_candidate k;
-  k.y = y;
-  assess_map(E, k);
-  if(k.flipped < u.flipped) u = std::move(k);
-  else y = y0;
+  untangling_energy(up, u.y, 1., nullptr, md);
+  info.min_det_after = md;
   return info;
 }
 

@@ -151,20 +151,313 @@ inline void report_feature_curves(Report& rep, const Feature_curve_info& fc)
 
 } // namespace internal
 
-CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
+namespace internal {
+
+// One run of the pipeline: each stage a function that fills the result and the report,
+// records its time and summary (`finish_stage()`), or throws
+struct Pipeline_run
 {
-  Pipeline_result r;
-  Report& rep = r.report;
-  rep.input = input;
-  rep.stop_after = stage_name(o.stop_after);
-  auto finish_stage = [&](Stage s, double seconds, const std::string& summary) {
+  const std::string& input;
+  const Pipeline_options& o;
+  Pipeline_result& r;
+  Report& rep;
+  double memory_limit = 0;
+  CGAL::Real_timer timer;
+
+  Pipeline_run(const std::string& in, const Pipeline_options& opt, Pipeline_result& res)
+    : input(in), o(opt), r(res), rep(res.report)
+  {}
+
+  void finish_stage(Stage s, double seconds, const std::string& summary)
+  {
     rep.stages.emplace_back(stage_name(s), seconds);
     // the process's peak so far: the increase over the previous stage is this stage's own
     rep.details.emplace_back(std::string("peak_memory_mb_after_") + stage_name(s),
                              peak_resident_memory_bytes() / (1 << 20));
     r.completed = int(s);
     if(o.progress) o.progress(stage_name(s), seconds, summary);
-  };
+  }
+
+  // the tet mesh: a surface meshed (checked against the memory limit first) or a tet mesh read
+  void tets()
+  {
+  timer.start();
+  const bool analytic = input.compare(0, 6, "shape:") == 0;
+  if(analytic || IO::is_surface_file(input))
+  {
+    Triangle_soup soup = analytic ? make_analytic_shape(input.substr(6)) : IO::read_surface(input);
+    rep.warnings.insert(rep.warnings.end(), soup.warnings.begin(), soup.warnings.end());
+    const double expected_tets = estimate_number_of_tets(soup, o.tetrahedralization.tet_size);
+    rep.details.emplace_back("estimated_tets", expected_tets);
+    internal::check_memory(input + ": about " + std::to_string(long(std::min(expected_tets, 1e18))) +
+                             " tets at tet size " + internal::fixed(o.tetrahedralization.tet_size, 4),
+                           estimate_pipeline_memory(expected_tets), memory_limit, "use a larger --tet-size");
+    Tetrahedralization_info info;
+    Tetrahedralization_options to = o.tetrahedralization;
+    to.feature_scale = o.hex_size; // the features that matter at the scale of a hex
+    // the sizes from the shape refine thin parts: their estimate is checked before meshing
+    if(std::isfinite(memory_limit))
+      to.maximum_tets = (std::max)(1., (memory_limit - pipeline_base_bytes) / pipeline_bytes_per_tet);
+    r.tets = tetrahedralize(soup, to, &info);
+    internal::report_feature_curves(rep, info.feature_curve_info);
+    rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
+    r.surface = info.meshed_surface;
+    rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
+    rep.details.emplace_back("surface_euler_characteristic", double(info.surface.euler_characteristic));
+    rep.details.emplace_back("mesh_3_seconds", info.seconds_mesh_3);
+    rep.details.emplace_back("tet_size_smallest", info.smallest_tet_size);
+    rep.details.emplace_back("estimated_tets_graded", info.estimated_tets);
+    rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
+  }
+  else if(IO::is_volume_mesh_file(input))
+  {
+    // the reader holds the text and the parsed mesh: about three times the file's size
+    struct stat st;
+    if(::stat(input.c_str(), &st) == 0)
+      internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
+                             3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
+    r.tets = IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings);
+    internal::check_memory(input + ": " + std::to_string(r.tets.number_of_cells()) + " tets",
+                           estimate_pipeline_memory(double(r.tets.number_of_cells())), memory_limit, "use a coarser tet mesh");
+    r.surface = boundary_surface(r.tets);
+  }
+  else
+    throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
+  const double t_tets = timer.time();
+  rep.details.emplace_back("estimated_memory_mb", estimate_pipeline_memory(double(r.tets.number_of_cells())) / (1 << 20));
+  if(std::isfinite(memory_limit)) rep.details.emplace_back("memory_limit_mb", memory_limit / (1 << 20));
+  rep.tets = long(r.tets.number_of_cells());
+  rep.tet_vertices = long(r.tets.number_of_vertices());
+  const std::pair<double, double> dihedral = dihedral_angle_range(r.tets);
+  std::size_t patches = 0;
+  for(const auto& f : r.tets.facet_patches) for(int p : f) patches = (std::max)(patches, std::size_t(p + 1));
+  rep.details.emplace_back("tet_feature_edges", double(r.tets.feature_edges.size()));
+  rep.details.emplace_back("tet_feature_corners", double(r.tets.feature_corners.size()));
+  rep.details.emplace_back("tet_boundary_patches", double(patches));
+  rep.details.emplace_back("tet_dihedral_min_deg", dihedral.first);
+  rep.details.emplace_back("tet_dihedral_max_deg", dihedral.second);
+  finish_stage(STAGE_TETS, t_tets,
+               std::to_string(r.tets.number_of_cells()) + " tets, " + std::to_string(r.tets.number_of_vertices()) +
+                 " vertices, " + std::to_string(r.tets.feature_edges.size()) + " feature edges, " +
+                 std::to_string(r.tets.feature_corners.size()) + " corners, dihedral angles " +
+                 internal::fixed(dihedral.first, 1) + "-" + internal::fixed(dihedral.second, 1) + " deg");
+  }
+
+  // the frame field: computed (boundary cells across a crease split first) or read
+  void field()
+  {
+  timer.reset();
+  Frame_field_info field;
+  if(o.frame_field_file.empty())
+  {
+    // boundary cells across a crease are split, so that every frame can align with its
+    // cell's boundary facet exactly
+    const std::size_t splits = refine_boundary_cells(r.tets);
+    rep.details.emplace_back("boundary_refinement_splits", double(splits));
+    rep.tets = long(r.tets.number_of_cells());
+    rep.tet_vertices = long(r.tets.number_of_vertices());
+  }
+  if(!o.frame_field_file.empty())
+  {
+    IO::read_frame_field(o.frame_field_file, r.tets);
+    evaluate_frame_field(r.tets, field);
+    rep.warnings.push_back("frame field read from " + o.frame_field_file);
+  }
+  else
+    compute_frame_field(r.tets, o.frame_field, &field);
+  const double t_field = timer.time();
+  rep.details.emplace_back("field_energy_linear", field.energy_linear);
+  rep.details.emplace_back("field_energy", field.energy);
+  rep.details.emplace_back("field_energy_diffusion", field.energy_diffusion);
+  rep.details.emplace_back("field_misalignment_mean_deg", field.misalignment_mean_deg);
+  rep.details.emplace_back("field_misalignment_max_deg", field.misalignment_max_deg);
+  rep.details.emplace_back("field_cg_iterations", double(field.cg_iterations));
+  rep.details.emplace_back("field_linear_seconds", field.seconds_linear);
+  rep.details.emplace_back("field_smoothing_seconds", field.seconds_smoothing);
+  rep.details.emplace_back("field_smoothing_sweeps", double(field.smoothing_sweeps));
+  finish_stage(STAGE_FIELD, t_field,
+               "energy " + internal::fixed(field.energy, 5) + ", boundary misalignment mean " +
+                 internal::fixed(field.misalignment_mean_deg, 2) + " deg, max " +
+                 internal::fixed(field.misalignment_max_deg, 1) + " deg, " + std::to_string(field.cg_iterations) +
+                 " CG iterations");
+  }
+
+  // matchings and the singularity graph
+  void singularities()
+  {
+  timer.reset();
+  const Matching_info matching = compute_matchings(r.tets);
+  r.singularities_before = compute_singularity_graph(r.tets);
+  const double t_sing = timer.time();
+  const Singularity_counts sc = r.singularities_before.counts();
+  rep.singularities_before = sc;
+  rep.details.emplace_back("matched_angle_max_deg", matching.max_matched_angle_deg);
+  rep.details.emplace_back("matched_angle_mean_deg", matching.mean_matched_angle_deg);
+  rep.details.emplace_back("boundary_defect_quarter_turns", double(r.singularities_before.total_quarter_turns));
+  rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
+  rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
+  rep.details.emplace_back("crease_ends", double(r.singularities_before.crease_ends.size()));
+  finish_stage(STAGE_SINGULARITIES, t_sing,
+               std::to_string(sc.singular_edges) + " singular edges (" + std::to_string(sc.admissible) +
+                 " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
+                 std::to_string(sc.zigzag_inner) + " inner + " + std::to_string(sc.zigzag_surface) +
+                 " surface, " + std::to_string(r.singularities_before.boundary_vertices.size()) +
+                 " singular boundary vertices" +
+                 (r.singularities_before.crease_ends.empty()
+                    ? std::string()
+                    : ", " + std::to_string(r.singularities_before.crease_ends.size()) + " crease ends") +
+                 ", max matched angle " + internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
+  }
+
+  // correction: zigzag removal, line lifts, nodes off the surface, compound split,
+  // re-smoothing
+  void correction()
+  {
+  timer.reset();
+  Correction_info corr;
+  try
+  {
+    r.singularities_after = correct_singularities(r.tets, o.correction, &corr);
+  }
+  catch(const Error&)
+  {
+    rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
+    throw;
+  }
+  const double t_corr = timer.time();
+  rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
+  rep.singularities_after = corr.after;
+  rep.tets = long(r.tets.number_of_cells());
+  rep.tet_vertices = long(r.tets.number_of_vertices());
+  rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
+  rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
+  rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
+  rep.details.emplace_back("correction_node_pushes", double(corr.node_pushes));
+  rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
+  rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
+  rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
+  rep.details.emplace_back("resmoothing_energy_after", corr.energy_after_resmoothing);
+  rep.details.emplace_back("resmoothing_gauss_newton_steps", double(corr.resmoothing.gauss_newton_steps));
+  rep.details.emplace_back("resmoothing_euler_steps", double(corr.resmoothing.euler_steps));
+  rep.details.emplace_back("resmoothing_orthonormality_error", corr.resmoothing.orthonormality_error);
+  rep.details.emplace_back("surface_folds_after_correction", double(corr.after.fold));
+  rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
+  finish_stage(STAGE_CORRECTION, t_corr,
+               std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
+                 " compound splits, " + std::to_string(corr.line_lifts) + " line lifts (+" +
+                 std::to_string(corr.cells_added) + " cells); now " +
+                 std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
+                 " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +
+                 " zigzags, " + std::to_string(corr.after.fold) + " surface folds" +
+                 (r.singularities_after.crease_ends.empty()
+                    ? std::string()
+                    : ", " + std::to_string(r.singularities_after.crease_ends.size()) +
+                        " crease ends (not meshable: the map will fail there)") +
+                 "; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
+                 internal::fixed(corr.matched_angle_after_correction, 1) + " -> " +
+                 internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
+  }
+
+  // the integer-grid map, after the mesh preparations; throws if cells are flipped
+  void map()
+  {
+  timer.reset();
+  {
+    Map_options mo = o.map;
+    mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
+    if(mo.split_boundary_spanning)
+      rep.details.emplace_back("map_boundary_spanning_splits",
+                               double(split_boundary_spanning_edges(r.tets, r.singularities_after)));
+    if(mo.separate_lines)
+      rep.details.emplace_back("map_separation_splits",
+                               double(separate_singular_lines(r.tets, r.singularities_after)));
+    if(mo.straighten_iterations > 0)
+      rep.details.emplace_back("map_straightening_moves",
+                               double(straighten_singular_lines(r.tets, r.singularities_after,
+                                                                mo.straighten_iterations)));
+    // the splits above add cells: the report describes the mesh the map is on
+    rep.tets = long(r.tets.number_of_cells());
+    rep.tet_vertices = long(r.tets.number_of_vertices());
+    r.map = compute_integer_grid_map(r.tets, r.singularities_after, mo, &r.map_info);
+    const Map_info& mi = r.map_info;
+    rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
+                         mi.free_variables, mi.rounding_steps, mi.seconds};
+    internal::report_map(rep, mi, mo.hex_size);
+    if(mi.flipped_cells > 0)
+      throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, mo.repair_when_pinned));
+    finish_stage(STAGE_MAP, timer.time(),
+                 std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
+                   " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +
+                   std::to_string(mi.patches) + " patches, " + std::to_string(mi.flipped_cells) +
+                   " flipped cells, ~" + std::to_string(long(mi.parameter_volume + 0.5)) + " hexes' volume (" +
+                   mi.solver + ")");
+  }
+  }
+
+  // hex extraction, snapping and smoothing, validity and quality
+  void hexes()
+  {
+  timer.reset();
+  {
+    Extraction_info ei;
+    r.hexes = extract_hexahedra(r.tets, r.map, &ei);
+    Post_processing_info pi;
+    CGAL::Real_timer post_timer;
+    post_timer.start();
+    post_process(r.hexes, r.tets, r.surface, o.post_processing, &pi);
+    rep.details.emplace_back("post_processing_seconds", post_timer.time());
+    rep.details.emplace_back("extraction_grid_points", double(ei.grid_points));
+    rep.details.emplace_back("extraction_failed_walks", double(ei.failed_walks));
+    rep.details.emplace_back("extraction_collapsed_hexes", double(ei.collapsed_hexes));
+    rep.details.emplace_back("extraction_spatial_merges", double(ei.spatial_merges));
+    rep.details.emplace_back("extraction_seconds", ei.seconds);
+    rep.details.emplace_back("snapped_to_surface", double(pi.snapped_to_surface));
+    rep.details.emplace_back("snapped_to_features", double(pi.snapped_to_features));
+    rep.details.emplace_back("snapped_to_corners", double(pi.snapped_to_corners));
+    rep.details.emplace_back("snaps_undone", double(pi.snaps_undone));
+    rep.details.emplace_back("smoothing_moves", double(pi.smoothing_moves));
+    rep.details.emplace_back("sj_min_before_post_processing", pi.sj_min_before);
+    rep.hexes = long(r.hexes.number_of_hexes());
+    rep.hex_vertices = long(r.hexes.number_of_vertices());
+    if(r.hexes.hexes.empty())
+      throw Error(EXTRACTION_FAILED, "hex extraction produced no hexahedron (is the hex size larger than the model?)");
+    CGAL::Real_timer quality_timer;
+    quality_timer.start();
+    const Hex_quality q = evaluate_hex_quality(r.hexes, &r.surface);
+    rep.details.emplace_back("quality_seconds", quality_timer.time());
+    rep.quality = Quality_summary{q.sj_min, q.sj_mean, q.edge_ratio_mean, q.dihedral_min_deg, q.dihedral_max_deg,
+                                  q.hausdorff_rel, q.regular_vertex_fraction};
+    const Hex_mesh_check chk = check_hex_mesh(r.hexes);
+    // a collapsed hex is dropped: it leaves a cavity even if what is left passes the checks
+    rep.valid = chk.valid && ei.failed_walks == 0 && ei.collapsed_hexes == 0;
+    if(!rep.valid)
+    {
+      std::string why;
+      if(ei.failed_walks > 0) why += std::to_string(ei.failed_walks) + " hexes could not be built; ";
+      if(ei.collapsed_hexes > 0)
+        why += std::to_string(ei.collapsed_hexes) + " hexes collapsed in the extraction (two corners on one grid point) "
+               "and were dropped, leaving a cavity; ";
+      why += chk.valid ? std::string("the rest passes the checks") : chk.summary();
+      throw Error(EXTRACTION_FAILED, "the hex mesh is not valid: " + why);
+    }
+    finish_stage(STAGE_HEXES, timer.time(),
+                 std::to_string(r.hexes.number_of_hexes()) + " hexes, " + std::to_string(r.hexes.number_of_vertices()) +
+                   " vertices, scaled Jacobian min " + internal::fixed(q.sj_min, 3) + " mean " +
+                   internal::fixed(q.sj_mean, 3) + ", Hausdorff " + internal::fixed(q.hausdorff_rel * 1e3, 2) +
+                   "e-3 of the diagonal, valid");
+  }
+  }
+};
+
+} // namespace internal
+
+CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
+{
+  Pipeline_result r;
+  Report& rep = r.report;
+  rep.input = input;
+  rep.stop_after = stage_name(o.stop_after);
+  internal::Pipeline_run run(input, o, r);
   try
   {
     if(!(o.hex_size > 0) || !(o.hex_size <= 1))
@@ -174,264 +467,18 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     if(!(o.memory_limit_mb >= 0))
       throw Error(INVALID_ARGUMENT, "the memory limit must be a non-negative number of MiB");
     // refuse what cannot fit before allocating it, rather than being killed half-way
-    const double memory_limit = o.memory_limit_mb > 0 ? o.memory_limit_mb * (1 << 20) : available_memory_bytes();
-
-    // ---- tets
-    CGAL::Real_timer timer;
-    timer.start();
-    const bool analytic = input.compare(0, 6, "shape:") == 0;
-    if(analytic || IO::is_surface_file(input))
-    {
-      Triangle_soup soup = analytic ? make_analytic_shape(input.substr(6)) : IO::read_surface(input);
-      rep.warnings.insert(rep.warnings.end(), soup.warnings.begin(), soup.warnings.end());
-      const double expected_tets = estimate_number_of_tets(soup, o.tetrahedralization.tet_size);
-      rep.details.emplace_back("estimated_tets", expected_tets);
-      internal::check_memory(input + ": about " + std::to_string(long(std::min(expected_tets, 1e18))) +
-                               " tets at tet size " + internal::fixed(o.tetrahedralization.tet_size, 4),
-                             estimate_pipeline_memory(expected_tets), memory_limit, "use a larger --tet-size");
-      Tetrahedralization_info info;
-      Tetrahedralization_options to = o.tetrahedralization;
-      to.feature_scale = o.hex_size; // the features that matter at the scale of a hex
-      // the sizes from the shape refine thin parts: their estimate is checked before meshing
-      if(std::isfinite(memory_limit))
-        to.maximum_tets = (std::max)(1., (memory_limit - pipeline_base_bytes) / pipeline_bytes_per_tet);
-      r.tets = tetrahedralize(soup, to, &info);
-      internal::report_feature_curves(rep, info.feature_curve_info);
-      rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
-      r.surface = info.meshed_surface;
-      rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
-      rep.details.emplace_back("surface_euler_characteristic", double(info.surface.euler_characteristic));
-      rep.details.emplace_back("mesh_3_seconds", info.seconds_mesh_3);
-      rep.details.emplace_back("tet_size_smallest", info.smallest_tet_size);
-      rep.details.emplace_back("estimated_tets_graded", info.estimated_tets);
-      rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
-    }
-    else if(IO::is_volume_mesh_file(input))
-    {
-      // the reader holds the text and the parsed mesh: about three times the file's size
-      struct stat st;
-      if(::stat(input.c_str(), &st) == 0)
-        internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
-                               3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
-      r.tets = IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings);
-      internal::check_memory(input + ": " + std::to_string(r.tets.number_of_cells()) + " tets",
-                             estimate_pipeline_memory(double(r.tets.number_of_cells())), memory_limit, "use a coarser tet mesh");
-      r.surface = boundary_surface(r.tets);
-    }
-    else
-      throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
-    const double t_tets = timer.time();
-    rep.details.emplace_back("estimated_memory_mb", estimate_pipeline_memory(double(r.tets.number_of_cells())) / (1 << 20));
-    if(std::isfinite(memory_limit)) rep.details.emplace_back("memory_limit_mb", memory_limit / (1 << 20));
-    rep.tets = long(r.tets.number_of_cells());
-    rep.tet_vertices = long(r.tets.number_of_vertices());
-    const std::pair<double, double> dihedral = dihedral_angle_range(r.tets);
-    std::size_t patches = 0;
-    for(const auto& f : r.tets.facet_patches) for(int p : f) patches = (std::max)(patches, std::size_t(p + 1));
-    rep.details.emplace_back("tet_feature_edges", double(r.tets.feature_edges.size()));
-    rep.details.emplace_back("tet_feature_corners", double(r.tets.feature_corners.size()));
-    rep.details.emplace_back("tet_boundary_patches", double(patches));
-    rep.details.emplace_back("tet_dihedral_min_deg", dihedral.first);
-    rep.details.emplace_back("tet_dihedral_max_deg", dihedral.second);
-    finish_stage(STAGE_TETS, t_tets,
-                 std::to_string(r.tets.number_of_cells()) + " tets, " + std::to_string(r.tets.number_of_vertices()) +
-                   " vertices, " + std::to_string(r.tets.feature_edges.size()) + " feature edges, " +
-                   std::to_string(r.tets.feature_corners.size()) + " corners, dihedral angles " +
-                   internal::fixed(dihedral.first, 1) + "-" + internal::fixed(dihedral.second, 1) + " deg");
+    run.memory_limit = o.memory_limit_mb > 0 ? o.memory_limit_mb * (1 << 20) : available_memory_bytes();
+    run.tets();
     if(o.stop_after == STAGE_TETS) return r;
-
-    // ---- frame field
-    timer.reset();
-    Frame_field_info field;
-    if(o.frame_field_file.empty())
-    {
-      // boundary cells across a crease are split, so that every frame can align with its
-      // cell's boundary facet exactly
-      const std::size_t splits = refine_boundary_cells(r.tets);
-      rep.details.emplace_back("boundary_refinement_splits", double(splits));
-      rep.tets = long(r.tets.number_of_cells());
-      rep.tet_vertices = long(r.tets.number_of_vertices());
-    }
-    if(!o.frame_field_file.empty())
-    {
-      IO::read_frame_field(o.frame_field_file, r.tets);
-      evaluate_frame_field(r.tets, field);
-      rep.warnings.push_back("frame field read from " + o.frame_field_file);
-    }
-    else
-      compute_frame_field(r.tets, o.frame_field, &field);
-    const double t_field = timer.time();
-    rep.details.emplace_back("field_energy_linear", field.energy_linear);
-    rep.details.emplace_back("field_energy", field.energy);
-    rep.details.emplace_back("field_energy_diffusion", field.energy_diffusion);
-    rep.details.emplace_back("field_misalignment_mean_deg", field.misalignment_mean_deg);
-    rep.details.emplace_back("field_misalignment_max_deg", field.misalignment_max_deg);
-    rep.details.emplace_back("field_cg_iterations", double(field.cg_iterations));
-    rep.details.emplace_back("field_linear_seconds", field.seconds_linear);
-    rep.details.emplace_back("field_smoothing_seconds", field.seconds_smoothing);
-    rep.details.emplace_back("field_smoothing_sweeps", double(field.smoothing_sweeps));
-    finish_stage(STAGE_FIELD, t_field,
-                 "energy " + internal::fixed(field.energy, 5) + ", boundary misalignment mean " +
-                   internal::fixed(field.misalignment_mean_deg, 2) + " deg, max " +
-                   internal::fixed(field.misalignment_max_deg, 1) + " deg, " + std::to_string(field.cg_iterations) +
-                   " CG iterations");
+    run.field();
     if(o.stop_after == STAGE_FIELD) return r;
-
-    // ---- matchings and singularity graph
-    timer.reset();
-    const Matching_info matching = compute_matchings(r.tets);
-    r.singularities_before = compute_singularity_graph(r.tets);
-    const double t_sing = timer.time();
-    const Singularity_counts sc = r.singularities_before.counts();
-    rep.singularities_before = sc;
-    rep.details.emplace_back("matched_angle_max_deg", matching.max_matched_angle_deg);
-    rep.details.emplace_back("matched_angle_mean_deg", matching.mean_matched_angle_deg);
-    rep.details.emplace_back("boundary_defect_quarter_turns", double(r.singularities_before.total_quarter_turns));
-    rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
-    rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
-    rep.details.emplace_back("crease_ends", double(r.singularities_before.crease_ends.size()));
-    finish_stage(STAGE_SINGULARITIES, t_sing,
-                 std::to_string(sc.singular_edges) + " singular edges (" + std::to_string(sc.admissible) +
-                   " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
-                   std::to_string(sc.zigzag_inner) + " inner + " + std::to_string(sc.zigzag_surface) +
-                   " surface, " + std::to_string(r.singularities_before.boundary_vertices.size()) +
-                   " singular boundary vertices" +
-                   (r.singularities_before.crease_ends.empty()
-                      ? std::string()
-                      : ", " + std::to_string(r.singularities_before.crease_ends.size()) + " crease ends") +
-                   ", max matched angle " + internal::fixed(matching.max_matched_angle_deg, 1) + " deg");
+    run.singularities();
     if(o.stop_after == STAGE_SINGULARITIES) return r;
-
-    // ---- correction: zigzag removal, compound split, re-smoothing
-    timer.reset();
-    Correction_info corr;
-    try
-    {
-      r.singularities_after = correct_singularities(r.tets, o.correction, &corr);
-    }
-    catch(const Error&)
-    {
-      rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
-      throw;
-    }
-    const double t_corr = timer.time();
-    rep.correction = Correction_counts{corr.zigzag_removals, corr.compound_splits, corr.cells_added};
-    rep.singularities_after = corr.after;
-    rep.tets = long(r.tets.number_of_cells());
-    rep.tet_vertices = long(r.tets.number_of_vertices());
-    rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
-    rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
-    rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
-    rep.details.emplace_back("correction_node_pushes", double(corr.node_pushes));
-    rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
-    rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
-    rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
-    rep.details.emplace_back("resmoothing_energy_after", corr.energy_after_resmoothing);
-    rep.details.emplace_back("resmoothing_gauss_newton_steps", double(corr.resmoothing.gauss_newton_steps));
-    rep.details.emplace_back("resmoothing_euler_steps", double(corr.resmoothing.euler_steps));
-    rep.details.emplace_back("resmoothing_orthonormality_error", corr.resmoothing.orthonormality_error);
-    rep.details.emplace_back("surface_folds_after_correction", double(corr.after.fold));
-    rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
-    finish_stage(STAGE_CORRECTION, t_corr,
-                 std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
-                   " compound splits, " + std::to_string(corr.line_lifts) + " line lifts (+" +
-                   std::to_string(corr.cells_added) + " cells); now " +
-                   std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
-                   " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +
-                   " zigzags, " + std::to_string(corr.after.fold) + " surface folds" +
-                   (r.singularities_after.crease_ends.empty()
-                      ? std::string()
-                      : ", " + std::to_string(r.singularities_after.crease_ends.size()) +
-                          " crease ends (not meshable: the map will fail there)") +
-                   "; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
-                   internal::fixed(corr.matched_angle_after_correction, 1) + " -> " +
-                   internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
+    run.correction();
     if(o.stop_after == STAGE_CORRECTION) return r;
-
-    // ---- integer-grid map
-    timer.reset();
-    {
-      Map_options mo = o.map;
-      mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
-      if(mo.split_boundary_spanning)
-        rep.details.emplace_back("map_boundary_spanning_splits",
-                                 double(split_boundary_spanning_edges(r.tets, r.singularities_after)));
-      if(mo.separate_lines)
-        rep.details.emplace_back("map_separation_splits",
-                                 double(separate_singular_lines(r.tets, r.singularities_after)));
-      if(mo.straighten_iterations > 0)
-        rep.details.emplace_back("map_straightening_moves",
-                                 double(straighten_singular_lines(r.tets, r.singularities_after,
-                                                                  mo.straighten_iterations)));
-      // the splits above add cells: the report describes the mesh the map is on
-      rep.tets = long(r.tets.number_of_cells());
-      rep.tet_vertices = long(r.tets.number_of_vertices());
-      r.map = compute_integer_grid_map(r.tets, r.singularities_after, mo, &r.map_info);
-      const Map_info& mi = r.map_info;
-      rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
-                           mi.free_variables, mi.rounding_steps, mi.seconds};
-      internal::report_map(rep, mi, mo.hex_size);
-      if(mi.flipped_cells > 0)
-        throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, mo.repair_when_pinned));
-      finish_stage(STAGE_MAP, timer.time(),
-                   std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
-                     " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +
-                     std::to_string(mi.patches) + " patches, " + std::to_string(mi.flipped_cells) +
-                     " flipped cells, ~" + std::to_string(long(mi.parameter_volume + 0.5)) + " hexes' volume (" +
-                     mi.solver + ")");
-    }
+    run.map();
     if(o.stop_after == STAGE_MAP) return r;
-
-    // ---- hex extraction, snapping and smoothing, validity and quality
-    timer.reset();
-    {
-      Extraction_info ei;
-      r.hexes = extract_hexahedra(r.tets, r.map, &ei);
-      Post_processing_info pi;
-      CGAL::Real_timer post_timer;
-      post_timer.start();
-      post_process(r.hexes, r.tets, r.surface, o.post_processing, &pi);
-      rep.details.emplace_back("post_processing_seconds", post_timer.time());
-      rep.details.emplace_back("extraction_grid_points", double(ei.grid_points));
-      rep.details.emplace_back("extraction_failed_walks", double(ei.failed_walks));
-      rep.details.emplace_back("extraction_collapsed_hexes", double(ei.collapsed_hexes));
-      rep.details.emplace_back("extraction_spatial_merges", double(ei.spatial_merges));
-      rep.details.emplace_back("extraction_seconds", ei.seconds);
-      rep.details.emplace_back("snapped_to_surface", double(pi.snapped_to_surface));
-      rep.details.emplace_back("snapped_to_features", double(pi.snapped_to_features));
-      rep.details.emplace_back("snapped_to_corners", double(pi.snapped_to_corners));
-      rep.details.emplace_back("snaps_undone", double(pi.snaps_undone));
-      rep.details.emplace_back("smoothing_moves", double(pi.smoothing_moves));
-      rep.details.emplace_back("sj_min_before_post_processing", pi.sj_min_before);
-      rep.hexes = long(r.hexes.number_of_hexes());
-      rep.hex_vertices = long(r.hexes.number_of_vertices());
-      if(r.hexes.hexes.empty())
-        throw Error(EXTRACTION_FAILED, "hex extraction produced no hexahedron (is the hex size larger than the model?)");
-      CGAL::Real_timer quality_timer;
-      quality_timer.start();
-      const Hex_quality q = evaluate_hex_quality(r.hexes, &r.surface);
-      rep.details.emplace_back("quality_seconds", quality_timer.time());
-      rep.quality = Quality_summary{q.sj_min, q.sj_mean, q.edge_ratio_mean, q.dihedral_min_deg, q.dihedral_max_deg,
-                                    q.hausdorff_rel, q.regular_vertex_fraction};
-      const Hex_mesh_check chk = check_hex_mesh(r.hexes);
-      // a collapsed hex is dropped: it leaves a cavity even if what is left passes the checks
-      rep.valid = chk.valid && ei.failed_walks == 0 && ei.collapsed_hexes == 0;
-      if(!rep.valid)
-      {
-        std::string why;
-        if(ei.failed_walks > 0) why += std::to_string(ei.failed_walks) + " hexes could not be built; ";
-        if(ei.collapsed_hexes > 0)
-          why += std::to_string(ei.collapsed_hexes) + " hexes collapsed in the extraction (two corners on one grid point) "
-                 "and were dropped, leaving a cavity; ";
-        why += chk.valid ? std::string("the rest passes the checks") : chk.summary();
-        throw Error(EXTRACTION_FAILED, "the hex mesh is not valid: " + why);
-      }
-      finish_stage(STAGE_HEXES, timer.time(),
-                   std::to_string(r.hexes.number_of_hexes()) + " hexes, " + std::to_string(r.hexes.number_of_vertices()) +
-                     " vertices, scaled Jacobian min " + internal::fixed(q.sj_min, 3) + " mean " +
-                     internal::fixed(q.sj_mean, 3) + ", Hausdorff " + internal::fixed(q.hausdorff_rel * 1e3, 2) +
-                     "e-3 of the diagonal, valid");
-    }
+    run.hexes();
   }
   catch(const Error& e)
   {

@@ -328,9 +328,7 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
     const std::size_t cells_at_start = m.cells.size();
     Singularity_graph g = take_graph(m, cache);
     const std::vector<char> boundary = boundary_vertex_flags(m);
-    std::vector<char> keep(m.number_of_vertices(), 0); // feature and singular boundary vertices
-    for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
-    for(int v : m.feature_corners) keep[v] = 1;
+    std::vector<char> keep = feature_vertex_flags(m); // and the singular boundary vertices
     for(const Singular_vertex& v : g.boundary_vertices) keep[v.vertex] = 1;
     std::map<int, std::vector<int> > incident;
     for(std::size_t e = 0; e < g.edges.size(); ++e)
@@ -482,9 +480,8 @@ inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* c
     const std::size_t cells_at_start = m.cells.size();
     Singularity_graph g = take_graph(m, cache);
     const std::vector<char> boundary = boundary_vertex_flags(m);
-    std::vector<char> keep(m.number_of_vertices(), 0), singular(m.number_of_vertices(), 0);
-    for(const auto& f : m.feature_edges) keep[f[0]] = keep[f[1]] = 1;
-    for(int v : m.feature_corners) keep[v] = 1;
+    const std::vector<char> keep = feature_vertex_flags(m);
+    std::vector<char> singular(m.number_of_vertices(), 0);
     std::map<int, std::vector<int> > ends; // boundary vertex -> the other ends of its interior singular edges
     for(const Singular_edge& e : g.edges)
     {

@@ -106,7 +106,7 @@ inline Eigen::Vector3d facet_unit_normal(const Tetrahedral_mesh& m, int c, int i
 // The four transitions across a boundary edge along `edge_direction`, from facet (cs, fs)
 // to facet (ct, ft), that map the normal axis of t onto that of s (G e_{k_t} = sign e_{k_s}),
 // best aligned first: G with F_t ~ H F_s G, H the hinge rotation about the edge that takes
-// the normal of the first facet to the normal of the second (DESIGN.md §4, "closing
+// the normal of the first facet to the normal of the second (the manual's "Conventions", "closing
 // transition"; closing_transition() chooses among them).
 inline std::array<G::Element, 4> surface_transition_candidates(const Tetrahedral_mesh& m, int cs, int fs, int ct, int ft,
                                                                const Eigen::Vector3d& edge_direction)
@@ -161,7 +161,7 @@ inline int surface_type_rank(G::Element M, int normal_axis)
 // normal coordinate of each boundary facet only, so the rotation about the normal axis
 // that closes the loop is a gauge.  Of the four candidates, the one that makes the type
 // closest to admissible is taken (flat when the fan keeps the normal axis), the frames'
-// alignment among equals; reading it from the frames alone (DESIGN.md 4) makes pairs of
+// alignment among equals; reading it from the frames alone (the rotation about the normal axis that best aligns the two tangent frames) makes pairs of
 // opposite surface defects where neighbouring boundary frames differ by about 45 degrees
 // about the normal, which no matching change can remove and re-smoothing moves around.
 inline G::Element closing_transition(const Tetrahedral_mesh& m, int a, int b, const Edge_ring& r, G::Element* type = nullptr)
@@ -459,7 +459,7 @@ inline void classify_listed_edges(const Tetrahedral_mesh& m, Graph_edge_cache& e
   }
 }
 
-// Boundary vertices (DESIGN.md §4, "surface vertex").  The loop of surface transitions
+// Boundary vertices (the manual's "Conventions", boundary vertices).  The loop of surface transitions
 // around a vertex gives its defect modulo four quarter turns; the integer itself is
 // 4 w - sum p: w the geometric winding (A_d + sum kappa) / 2 pi of the reference tangents
 // of the facets (an integer: discrete Gauss-Bonnet), p the period jumps of the tangential

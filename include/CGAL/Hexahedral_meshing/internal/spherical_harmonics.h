@@ -2,7 +2,7 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Frames as band-4 spherical harmonics (DESIGN.md §5, after Ray et al. 2016).
+// Frames as band-4 spherical harmonics (after Ray et al. 2016).
 //
 // A frame F (columns a_1, a_2, a_3) is the octahedral function f(s) = sum_i (a_i . s)^4;
 // its band-4 part has coefficients q(F) = c sum_i Y(a_i) (Funk-Hecke), Y the nine real

@@ -67,45 +67,47 @@ inline double soup_bbox_diagonal(const Triangle_soup& s)
 
 } // namespace internal
 
-CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_intersections)
+namespace internal {
+
+inline bool surface_fails(Surface_check& r, Error_code c, const std::string& what)
 {
-  Surface_check r;
-  auto fail = [&r](Error_code c, const std::string& what) {
-    r.code = c;
-    r.problem = what;
-    return r;
-  };
-  // drop unused vertices (keeping the order of the others)
+  r.code = c;
+  r.problem = what;
+  return false;
+}
+
+// unused vertices removed, keeping the order of the others; false on an index out of range
+inline bool remove_unused_vertices(Triangle_soup& soup, Surface_check& r)
+{
+  std::vector<int> idx(soup.points.size(), -1);
+  for(const auto& t : soup.triangles)
+    for(int v : t)
+      if(v < 0 || std::size_t(v) >= soup.points.size())
+        return surface_fails(r, INVALID_TOPOLOGY, "a triangle references vertex " + std::to_string(v) + ", out of range");
+  for(const auto& t : soup.triangles) for(int v : t) idx[v] = 0;
+  std::vector<Point_3> pts;
+  for(std::size_t v = 0; v < idx.size(); ++v)
+    if(idx[v] == 0) { idx[v] = int(pts.size()); pts.push_back(soup.points[v]); }
+  if(pts.size() != soup.points.size())
   {
-    std::vector<int> idx(soup.points.size(), -1);
-    for(const auto& t : soup.triangles)
-      for(int v : t)
-        if(v < 0 || std::size_t(v) >= soup.points.size())
-          return fail(INVALID_TOPOLOGY, "a triangle references vertex " + std::to_string(v) + ", out of range");
-    for(const auto& t : soup.triangles) for(int v : t) idx[v] = 0;
-    std::vector<Point_3> pts;
-    for(std::size_t v = 0; v < idx.size(); ++v)
-      if(idx[v] == 0) { idx[v] = int(pts.size()); pts.push_back(soup.points[v]); }
-    if(pts.size() != soup.points.size())
-    {
-      soup.warnings.push_back(std::to_string(soup.points.size() - pts.size()) + " unused vertices removed");
-      soup.points.swap(pts);
-      for(auto& t : soup.triangles) for(int& v : t) v = idx[v];
-    }
+    soup.warnings.push_back(std::to_string(soup.points.size() - pts.size()) + " unused vertices removed");
+    soup.points.swap(pts);
+    for(auto& t : soup.triangles) for(int& v : t) v = idx[v];
   }
+  return true;
+}
+
+// no degenerate triangle (repeated vertex, zero area: exact predicate), no duplicate
+inline bool check_triangles(const Triangle_soup& soup, Surface_check& r)
+{
   const std::size_t nf = soup.triangles.size();
-  r.vertices = soup.points.size();
-  r.triangles = nf;
-  if(nf < 4)
-    return fail(INVALID_TOPOLOGY, "the surface has " + std::to_string(nf) +
-                " triangles; a closed surface needs at least 4");
   for(std::size_t f = 0; f < nf; ++f)
   {
     const auto& t = soup.triangles[f];
     if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      return fail(INVALID_GEOMETRY, "triangle " + std::to_string(f) + " has a repeated vertex (degenerate)");
+      return surface_fails(r, INVALID_GEOMETRY, "triangle " + std::to_string(f) + " has a repeated vertex (degenerate)");
     if(CGAL::collinear(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]))
-      return fail(INVALID_GEOMETRY, "triangle " + std::to_string(f) + " is degenerate (zero area)");
+      return surface_fails(r, INVALID_GEOMETRY, "triangle " + std::to_string(f) + " is degenerate (zero area)");
   }
   {
     std::vector<std::pair<std::array<int, 3>, int> > s(nf);
@@ -118,9 +120,16 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
     std::sort(s.begin(), s.end());
     for(std::size_t i = 1; i < nf; ++i)
       if(s[i].first == s[i - 1].first)
-        return fail(INVALID_TOPOLOGY, "triangles " + std::to_string(s[i - 1].second) + " and " +
+        return surface_fails(r, INVALID_TOPOLOGY, "triangles " + std::to_string(s[i - 1].second) + " and " +
                     std::to_string(s[i].second) + " are duplicates (non-manifold)");
   }
+  return true;
+}
+
+// every edge in exactly two triangles; `across[f][k]` the triangle across edge k of f
+inline bool surface_edge_adjacency(const Triangle_soup& soup, Surface_check& r, std::vector<std::array<int, 3> >& across)
+{
+  const std::size_t nf = soup.triangles.size();
   // edges: exactly two triangles each
   struct E { int a, b, f, k; };
   std::vector<E> es;
@@ -132,7 +141,7 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
       es.push_back({std::min(a, b), std::max(a, b), int(f), k});
     }
   std::sort(es.begin(), es.end(), [](const E& x, const E& y) { return std::tie(x.a, x.b, x.f) < std::tie(y.a, y.b, y.f); });
-  std::vector<std::array<int, 3> > across(nf, {{-1, -1, -1}});
+  across.assign(nf, {{-1, -1, -1}});
   std::size_t open_edges = 0, nm_edges = 0, edges = 0;
   std::array<int, 2> first_open = {{-1, -1}}, first_nm = {{-1, -1}};
   std::size_t first_nm_count = 0;
@@ -152,106 +161,124 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
   }
   r.edges = edges;
   if(nm_edges)
-    return fail(INVALID_TOPOLOGY, "non-manifold surface: edge (" + std::to_string(first_nm[0]) + ", " +
+    return surface_fails(r, INVALID_TOPOLOGY, "non-manifold surface: edge (" + std::to_string(first_nm[0]) + ", " +
                 std::to_string(first_nm[1]) + ") is shared by " + std::to_string(first_nm_count) +
                 " triangles (" + std::to_string(nm_edges) + " such edges)");
   if(open_edges)
-    return fail(INVALID_TOPOLOGY, "open surface: edge (" + std::to_string(first_open[0]) + ", " +
+    return surface_fails(r, INVALID_TOPOLOGY, "open surface: edge (" + std::to_string(first_open[0]) + ", " +
                 std::to_string(first_open[1]) + ") has only one triangle (" + std::to_string(open_edges) +
                 " boundary edges); the surface must be closed");
-  // consistent orientation by propagation (one flip decision per component)
+  return true;
+}
+
+// consistent orientation by propagation (one flip decision per component); counts the
+// components
+inline bool orient_consistently(Triangle_soup& soup, Surface_check& r, const std::vector<std::array<int, 3> >& across)
+{
+  const std::size_t nf = soup.triangles.size();
+  std::vector<int> state(nf, -1); // -1 unvisited, 0 kept, 1 flipped
+  std::vector<int> stack;
+  std::size_t flipped = 0;
+  auto directed = [&soup, &state](int f, int k) {
+    // edge k of f in its current (possibly flipped) orientation
+    int a = soup.triangles[f][k], b = soup.triangles[f][(k + 1) % 3];
+    return state[f] == 1 ? std::make_pair(b, a) : std::make_pair(a, b);
+  };
+  for(std::size_t s = 0; s < nf; ++s)
   {
-    std::vector<int> state(nf, -1); // -1 unvisited, 0 kept, 1 flipped
-    std::vector<int> stack;
-    std::size_t flipped = 0;
-    auto directed = [&soup, &state](int f, int k) {
-      // edge k of f in its current (possibly flipped) orientation
-      int a = soup.triangles[f][k], b = soup.triangles[f][(k + 1) % 3];
-      return state[f] == 1 ? std::make_pair(b, a) : std::make_pair(a, b);
-    };
-    for(std::size_t s = 0; s < nf; ++s)
+    if(state[s] >= 0) continue;
+    ++r.components;
+    state[s] = 0;
+    stack.assign(1, int(s));
+    while(!stack.empty())
     {
-      if(state[s] >= 0) continue;
-      ++r.components;
-      state[s] = 0;
-      stack.assign(1, int(s));
-      while(!stack.empty())
+      int f = stack.back(); stack.pop_back();
+      for(int k = 0; k < 3; ++k)
       {
-        int f = stack.back(); stack.pop_back();
-        for(int k = 0; k < 3; ++k)
+        int g = across[f][k];
+        auto e = directed(f, k);
+        int kg = -1;
+        for(int q = 0; q < 3; ++q)
         {
-          int g = across[f][k];
-          auto e = directed(f, k);
-          int kg = -1;
-          for(int q = 0; q < 3; ++q)
-          {
-            int a = soup.triangles[g][q], b = soup.triangles[g][(q + 1) % 3];
-            if(std::min(a, b) == std::min(e.first, e.second) && std::max(a, b) == std::max(e.first, e.second)) kg = q;
-          }
-          if(state[g] < 0)
-          {
-            int a = soup.triangles[g][kg];
-            state[g] = (a == e.first) ? 1 : 0; // same direction: g must be flipped
-            if(state[g] == 1) ++flipped;
-            stack.push_back(g);
-          }
-          else if(directed(g, kg) == e)
-            return fail(INVALID_TOPOLOGY, "non-orientable surface (a Moebius-like strip around triangle " +
-                        std::to_string(g) + ")");
+          int a = soup.triangles[g][q], b = soup.triangles[g][(q + 1) % 3];
+          if(std::min(a, b) == std::min(e.first, e.second) && std::max(a, b) == std::max(e.first, e.second)) kg = q;
         }
+        if(state[g] < 0)
+        {
+          int a = soup.triangles[g][kg];
+          state[g] = (a == e.first) ? 1 : 0; // same direction: g must be flipped
+          if(state[g] == 1) ++flipped;
+          stack.push_back(g);
+        }
+        else if(directed(g, kg) == e)
+          return surface_fails(r, INVALID_TOPOLOGY, "non-orientable surface (a Moebius-like strip around triangle " +
+                      std::to_string(g) + ")");
       }
     }
-    if(flipped)
-    {
-      for(std::size_t f = 0; f < nf; ++f)
-        if(state[f] == 1) std::swap(soup.triangles[f][1], soup.triangles[f][2]);
-      // the edge-slot numbering changed for flipped triangles: recompute `across` lazily below
-      soup.warnings.push_back(std::to_string(flipped) + " triangles were reoriented to make the orientation consistent");
-    }
   }
-  // vertex links: one fan each
+  if(flipped)
   {
-    const std::size_t nv = soup.points.size();
-    std::vector<std::vector<std::pair<int, int> > > fan(nv);
-    for(const auto& t : soup.triangles)
-      for(int k = 0; k < 3; ++k)
-        fan[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
-    for(std::size_t v = 0; v < nv; ++v)
-    {
-      auto& f = fan[v];
-      std::sort(f.begin(), f.end());
-      // follow a -> b links starting from the first; a single cycle must visit all
-      std::size_t steps = 0;
-      int start = f[0].first, cur = start;
-      do
-      {
-        auto it = std::lower_bound(f.begin(), f.end(), std::make_pair(cur, std::numeric_limits<int>::min()));
-        if(it == f.end() || it->first != cur) { steps = f.size() + 1; break; }
-        cur = it->second;
-        ++steps;
-      } while(cur != start && steps <= f.size());
-      if(steps != f.size())
-        return fail(INVALID_TOPOLOGY, "non-manifold vertex " + std::to_string(v) +
-                    " (several surface sheets meet there)");
-    }
+    for(std::size_t f = 0; f < nf; ++f)
+      if(state[f] == 1) std::swap(soup.triangles[f][1], soup.triangles[f][2]);
+    // the edge-slot numbering changed for flipped triangles: recompute `across` lazily below
+    soup.warnings.push_back(std::to_string(flipped) + " triangles were reoriented to make the orientation consistent");
   }
-  r.euler_characteristic = long(r.vertices) - long(r.edges) + long(r.triangles);
-  // flat input: every vertex in one plane
+  return true;
+}
+
+// every vertex link a single fan
+inline bool check_vertex_links(const Triangle_soup& soup, Surface_check& r)
+{
+  const std::size_t nv = soup.points.size();
+  std::vector<std::vector<std::pair<int, int> > > fan(nv);
+  for(const auto& t : soup.triangles)
+    for(int k = 0; k < 3; ++k)
+      fan[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  for(std::size_t v = 0; v < nv; ++v)
   {
-    const auto& P = soup.points;
-    std::size_t i1 = 1, i2 = 0;
-    while(i1 < P.size() && P[i1] == P[0]) ++i1;
-    for(std::size_t i = i1 + 1; i < P.size(); ++i)
-      if(!CGAL::collinear(P[0], P[i1], P[i])) { i2 = i; break; }
-    bool flat = true;
-    if(i1 < P.size() && i2 > 0)
-      for(std::size_t i = 0; i < P.size() && flat; ++i)
-        if(!CGAL::coplanar(P[0], P[i1], P[i2], P[i])) flat = false;
-    if(flat) return fail(INVALID_GEOMETRY, "zero volume: all vertices of the surface lie in one plane");
+    auto& f = fan[v];
+    std::sort(f.begin(), f.end());
+    // follow a -> b links starting from the first; a single cycle must visit all
+    std::size_t steps = 0;
+    int start = f[0].first, cur = start;
+    do
+    {
+      auto it = std::lower_bound(f.begin(), f.end(), std::make_pair(cur, std::numeric_limits<int>::min()));
+      if(it == f.end() || it->first != cur) { steps = f.size() + 1; break; }
+      cur = it->second;
+      ++steps;
+    } while(cur != start && steps <= f.size());
+    if(steps != f.size())
+      return surface_fails(r, INVALID_TOPOLOGY, "non-manifold vertex " + std::to_string(v) +
+                  " (several surface sheets meet there)");
   }
+  return true;
+}
+
+// not every vertex in one plane (exact coplanarity)
+inline bool check_not_flat(const Triangle_soup& soup, Surface_check& r)
+{
+  const auto& P = soup.points;
+  std::size_t i1 = 1, i2 = 0;
+  while(i1 < P.size() && P[i1] == P[0]) ++i1;
+  for(std::size_t i = i1 + 1; i < P.size(); ++i)
+    if(!CGAL::collinear(P[0], P[i1], P[i])) { i2 = i; break; }
+  bool flat = true;
+  if(i1 < P.size() && i2 > 0)
+    for(std::size_t i = 0; i < P.size() && flat; ++i)
+      if(!CGAL::coplanar(P[0], P[i1], P[i2], P[i])) flat = false;
+  if(flat) return surface_fails(r, INVALID_GEOMETRY, "zero volume: all vertices of the surface lie in one plane");
+  return true;
+}
+
+// a valid oriented 2-manifold for Surface_mesh, and, if asked, no self-intersection; then
+// every component oriented to bound a volume (outward)
+inline bool check_self_intersections(Triangle_soup& soup, Surface_check& r, bool test_self_intersections)
+{
+  const std::size_t nf = soup.triangles.size();
   internal::Surface_mesh sm;
   if(!internal::soup_to_surface_mesh(soup, sm))
-    return fail(INVALID_TOPOLOGY, "the surface is not a valid oriented 2-manifold");
+    return surface_fails(r, INVALID_TOPOLOGY, "the surface is not a valid oriented 2-manifold");
   if(test_self_intersections)
   {
     std::vector<std::pair<internal::Surface_mesh::Face_index, internal::Surface_mesh::Face_index> > pairs;
@@ -259,7 +286,7 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
     r.self_intersection_tested = true;
     r.self_intersecting_pairs = pairs.size();
     if(!pairs.empty())
-      return fail(SELF_INTERSECTING, "the surface intersects itself (" + std::to_string(pairs.size()) +
+      return surface_fails(r, SELF_INTERSECTING, "the surface intersects itself (" + std::to_string(pairs.size()) +
                   " pairs of intersecting triangles); use the repair option (hexmesh --repair)");
     // orient every component to bound a volume (outward); only meaningful without self-intersections
     CGAL::Polygon_mesh_processing::orient_to_bound_a_volume(sm);
@@ -276,6 +303,30 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
     if(reversed)
       soup.warnings.push_back(std::to_string(reversed) + " triangles were reversed to orient the surface outward");
   }
+  return true;
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_intersections)
+{
+  using namespace internal;
+  Surface_check r;
+  if(!remove_unused_vertices(soup, r)) return r;
+  r.vertices = soup.points.size();
+  r.triangles = soup.triangles.size();
+  if(r.triangles < 4)
+  {
+    surface_fails(r, INVALID_TOPOLOGY, "the surface has " + std::to_string(r.triangles) +
+                  " triangles; a closed surface needs at least 4");
+    return r;
+  }
+  std::vector<std::array<int, 3> > across;
+  if(!check_triangles(soup, r) || !surface_edge_adjacency(soup, r, across) || !orient_consistently(soup, r, across) ||
+     !check_vertex_links(soup, r))
+    return r;
+  r.euler_characteristic = long(r.vertices) - long(r.edges) + long(r.triangles);
+  if(check_not_flat(soup, r)) check_self_intersections(soup, r, test_self_intersections);
   return r;
 }
 
