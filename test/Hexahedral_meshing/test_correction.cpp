@@ -8,6 +8,7 @@
 
 #include <CGAL/Hexahedral_meshing/singularity_correction.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/integer_grid_map.h>
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
@@ -378,6 +379,76 @@ static void test_lift()
   HM_CHECK_EQ(HM::lift_singular_lines(m), std::size_t(0));
 }
 
+// A sheet of quarter turns about z on the diagonal plane x = y between the cube's edge
+// x = y = 0 and x = y = 1, for 1 <= z <= 3: its loop is an interior line (1,1,z) one layer
+// from the faces x = 0 and y = 0, axis z along it, joined at z = 1 and z = 3 to the edge
+// (a feature, whose type changes there) with its axis along both faces.  In the map the
+// line would lie on that edge in parameter space; the drop puts it on a face.
+static void test_drop_tangent_lines()
+{
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  std::vector<std::pair<int, int> > sheet;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      if(m.neighbors[c][i] < 0) continue;
+      const std::array<int, 3> f = m.facet(int(c), i);
+      bool on = true;
+      double centroid[3] = {0, 0, 0};
+      for(int v : f)
+      {
+        on = on && m.points[v].x() == m.points[v].y();
+        for(int d = 0; d < 3; ++d) centroid[d] += m.points[v][d] / 3;
+      }
+      const HM::Point_3& o = m.points[m.cells[c][i]]; // the facet seen from the side x < y
+      if(on && o.x() < o.y() && centroid[0] < 1 && centroid[2] > 1 && centroid[2] < 3) sheet.push_back({int(c), i});
+    }
+  HM_CHECK(!sheet.empty());
+  for(const auto& f : sheet) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(2, 1));
+  const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);
+  auto interior_edges = [&](const HM::Singularity_graph& g) {
+    long n = 0;
+    for(const HM::Singular_edge& e : g.edges) n += !e.surface;
+    return n;
+  };
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  HM_CHECK(interior_edges(before) > 0);
+  HM_CHECK_EQ(before.counts().compound, 0L);
+  // the configuration: the interior edges within one layer of the edge, an end on it
+  const std::vector<char> proper = HM::internal::proper_line_ends(m, before);
+  bool tangent_end = false;
+  for(const HM::Singular_edge& e : before.edges)
+    if(!e.surface)
+      for(int v : e.vertices)
+      {
+        HM_CHECK(m.points[v].x() <= 1. && m.points[v].y() <= 1.);
+        tangent_end = tangent_end || (boundary[v] && !proper[v]);
+      }
+  HM_CHECK(tangent_end);
+  HM::Map_options mo;
+  mo.hex_size = 1.;
+  HM::Map_info map_before, map_after;
+  HM::compute_integer_grid_map(m, before, mo, &map_before);
+  const std::size_t drops = HM::drop_tangent_lines(m);
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM::compute_integer_grid_map(m, after, mo, &map_after);
+  std::cout << "drop: map pinned cells " << map_before.pinned_cells << " -> " << map_after.pinned_cells
+            << ", flipped after rounding " << map_before.flipped_cells << " -> " << map_after.flipped_cells << std::endl;
+  HM_CHECK(map_before.pinned_cells > 0);
+  HM_CHECK_EQ(map_after.pinned_cells, 0L);
+  std::cout << "drop: " << interior_edges(before) << " -> " << interior_edges(after) << " interior singular edges, "
+            << drops << " vertices moved" << std::endl;
+  HM_CHECK(drops > 0);
+  HM_CHECK_EQ(interior_edges(after), 0L); // the whole line is on the face
+  HM_CHECK_EQ(after.counts().compound, 0L);
+  HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  for(const HM::Singular_edge& e : after.edges)
+    for(int v : e.vertices) HM_CHECK(boundary[v]);
+  HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
+  HM_CHECK(all_cells_positive(m));
+  HM_CHECK_EQ(HM::drop_tangent_lines(m), std::size_t(0)); // nothing left to drop
+}
+
 // The corpus model `handle` (a smooth genus-1 solid) gets fields whose line network has a
 // node on a smooth boundary vertex (two or more lines end there), which ties the lines to
 // that boundary plane in the map.  The correction moves such nodes one layer inward: afterwards no
@@ -739,6 +810,7 @@ int main()
   test_mixed_zigzag();
   test_lift();
   test_push_nodes();
+  test_drop_tangent_lines();
   test_compound_loop();
   test_resmoothing_known_minimum();
   test_resmoothing_methods();

@@ -57,6 +57,9 @@ struct Correction_options
   /// surface ties every line of its network to the boundary plane there, which flattens the
   /// cells between them in the map
   bool push_nodes = true;
+  /// put on the surface the interior singular lines that run just under it from an end
+  /// whose axis is tangent to it (`drop_tangent_lines()`)
+  bool drop_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (the paper's §5.4)
   bool resmooth = true;
   /// Gauss-Seidel by default: the same hexes and quality (scaled Jacobians within 0.012) on
@@ -107,6 +110,8 @@ struct Correction_info
   long line_lifts = 0;
   /// nodes moved off the surface (`Correction_options::push_nodes`)
   long node_pushes = 0;
+  /// interior vertices taken off lines put on the surface (`Correction_options::drop_lines`)
+  long line_drops = 0;
   /// boundary facets given a new ghost transition to make their surface edges admissible
   long surface_relabels = 0;
   /// extra fix-and-re-smooth passes run because re-smoothing changed a surface edge's type
@@ -148,6 +153,20 @@ CGAL_HM_INLINE std::size_t remove_zigzags(Tetrahedral_mesh& mesh);
 /// plane.  Surface singular edges off the features count as part of their line.  Returns
 /// the number of lifts.
 CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& mesh);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// Puts on the surface the interior singular lines that run within two layers under it
+/// from an end whose axis is tangent to it (a feature vertex, or a smooth boundary vertex
+/// without an admissible angle defect).  In the map such a line has its transverse
+/// coordinate on that patch's boundary plane whatever the solve, so the cells between the
+/// line and the patch are flat and those around it fold; on the surface the line is an
+/// edge of the hex mesh's boundary instead.  Each vertex x of such a line with its two
+/// neighbours p, q along it (at a node: a pair of its lines that then joins without x) is
+/// moved across the fan of x to a path p v_1 ... q through vertices one layer nearer the
+/// surface that are on no singular edge and no feature (the fan sweep of the compound
+/// split, undone unless x ends up off the lines, the fan regular and the new path
+/// admissible).  Repeated until nothing moves; returns the number of vertices moved off.
+CGAL_HM_INLINE std::size_t drop_tangent_lines(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// splits compound edges (§5.3): at an end node x of a compound polyline with an

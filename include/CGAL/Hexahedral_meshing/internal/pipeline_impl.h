@@ -333,6 +333,7 @@ struct Pipeline_run
   rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
   rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
   rep.details.emplace_back("correction_node_pushes", double(corr.node_pushes));
+  rep.details.emplace_back("correction_line_drops", double(corr.line_drops));
   rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
   rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
   rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
@@ -344,7 +345,7 @@ struct Pipeline_run
   rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
   finish_stage(STAGE_CORRECTION, t_corr,
                std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
-                 " compound splits, " + std::to_string(corr.line_lifts) + " line lifts (+" +
+                 " compound splits, " + std::to_string(corr.line_lifts) + " line lifts, " + std::to_string(corr.line_drops) + " line drops (+" +
                  std::to_string(corr.cells_added) + " cells); now " +
                  std::to_string(corr.after.singular_edges) + " singular edges, " + std::to_string(corr.after.compound) +
                  " compound, " + std::to_string(corr.after.zigzag_inner + corr.after.zigzag_surface) +

@@ -310,6 +310,35 @@ inline void refine_boundary_ring(Tetrahedral_mesh& m, Vertex_cell_index& index, 
   }
 }
 
+// The networks of singular lines, joined through their surface edges off the features:
+// the network of every vertex (its smallest vertex; a vertex on no line is its own), and
+// in `improper` the networks with an improper end.  A lift only pays if all the ends of a
+// network are proper (smooth boundary vertices with an admissible angle defect, where the
+// axis is normal); other ends (a feature vertex, a vertex without defect: the axis is
+// tangent there) keep the network on a boundary plane: lifting would only join more of
+// it to that plane, and dropping it onto the surface is what helps.
+inline std::vector<int> line_networks(const Tetrahedral_mesh& m, const Singularity_graph& g, std::set<int>& improper)
+{
+  std::vector<int> line(m.number_of_vertices());
+  std::iota(line.begin(), line.end(), 0);
+  std::function<int(int)> find = [&](int v) { return line[v] == v ? v : line[v] = find(line[v]); };
+  std::map<int, int> degree;
+  for(const Singular_edge& e : g.edges)
+  {
+    if(e.surface && m.is_feature_edge(e.vertices[0], e.vertices[1])) continue;
+    const int a = find(e.vertices[0]), b = find(e.vertices[1]);
+    line[(std::max)(a, b)] = (std::min)(a, b);
+    ++degree[e.vertices[0]];
+    ++degree[e.vertices[1]];
+  }
+  for(std::size_t v = 0; v < line.size(); ++v) line[v] = find(int(v));
+  const std::vector<char> proper = proper_line_ends(m, g);
+  improper.clear();
+  for(const auto& d : degree)
+    if(d.second == 1 && !proper[d.first]) improper.insert(line[d.first]);
+  return line;
+}
+
 } // namespace internal
 
 CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& m) { return internal::lift_singular_lines_step(m, nullptr); }
@@ -333,26 +362,10 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
     std::map<int, std::vector<int> > incident;
     for(std::size_t e = 0; e < g.edges.size(); ++e)
       for(int v : g.edges[e].vertices) incident[v].push_back(int(e));
-    // lines, joined through their surface edges off the features: a lift only pays if the
-    // whole line then stays off the surface, i.e. if all its ends are proper (smooth
-    // boundary vertices with an admissible angle defect, where the axis is normal).  Other
-    // ends (a feature vertex, a vertex without defect: the axis is tangent there) keep the
-    // line on a boundary plane, and lifting would only join more of it to that plane.
-    std::vector<int> line(m.number_of_vertices());
-    std::iota(line.begin(), line.end(), 0);
-    std::function<int(int)> find = [&](int v) { return line[v] == v ? v : line[v] = find(line[v]); };
-    std::map<int, int> degree;
-    for(const Singular_edge& e : g.edges)
-    {
-      if(e.surface && m.is_feature_edge(e.vertices[0], e.vertices[1])) continue;
-      line[find(e.vertices[0])] = find(e.vertices[1]);
-      ++degree[e.vertices[0]];
-      ++degree[e.vertices[1]];
-    }
-    const std::vector<char> proper = proper_line_ends(m, g);
+    // a lift only pays if the whole line then stays off the surface (see line_networks())
     std::set<int> improper_lines;
-    for(const auto& d : degree)
-      if(d.second == 1 && !proper[d.first]) improper_lines.insert(find(d.first));
+    const std::vector<int> line = line_networks(m, g, improper_lines);
+    auto find = [&line](int v) { return line[v]; };
     // the vertex -> cells index only once a vertex qualifies (it costs 0.07 s at 300k
     // tets, and most passes, the last one always, find none)
     std::unique_ptr<Vertex_cell_index> index_ptr;
@@ -525,6 +538,139 @@ inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* c
   }
   return pushes;
 }
+
+// the layer of every vertex: 0 on the boundary, else one more than its lowest neighbour
+// (breadth first over the edges of the cells)
+inline std::vector<int> boundary_layers(const Tetrahedral_mesh& m)
+{
+  const std::vector<char> boundary = boundary_vertex_flags(m);
+  std::vector<std::vector<int> > adjacent(m.number_of_vertices());
+  for(const auto& t : m.cells)
+    for(int i = 0; i < 4; ++i)
+      for(int j = 0; j < 4; ++j)
+        if(i != j) adjacent[t[i]].push_back(t[j]);
+  std::vector<int> layer(m.number_of_vertices(), -1), queue;
+  for(std::size_t v = 0; v < boundary.size(); ++v)
+    if(boundary[v]) { layer[v] = 0; queue.push_back(int(v)); }
+  for(std::size_t k = 0; k < queue.size(); ++k)
+    for(int w : adjacent[queue[k]])
+      if(layer[w] < 0) { layer[w] = layer[queue[k]] + 1; queue.push_back(w); }
+  return layer;
+}
+
+// the interior singular edges at vertex v
+inline int interior_singular_edges_at(const Tetrahedral_mesh& m, const Vertex_cell_index& index, int v)
+{
+  std::set<int> others;
+  for(int c : index.cells_of(v))
+    for(int w : m.cells[c])
+      if(w != v) others.insert(w);
+  int n = 0;
+  for(int w : others)
+  {
+    Singular_edge e;
+    bool boundary = false;
+    if(classify_edge(m, std::min(v, w), std::max(v, w), index.cell_with_edge(m, v, w), e, &boundary) && !boundary) ++n;
+  }
+  return n;
+}
+
+// drop_tangent_lines(), within a correction: the paper snaps near-surface singularities to
+// the surface; here only those the map would tie to a boundary plane.  Deeper parts of such
+// a line stay: a line that leaves the surface along the plane's sheet is meshable
+inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache)
+{
+  std::size_t drops = 0;
+  for(int pass = 0; pass < 100000; ++pass)
+  {
+    Singularity_graph g = take_graph(m, cache);
+    const std::vector<char> boundary = boundary_vertex_flags(m);
+    const std::vector<char> feature = feature_vertex_flags(m);
+    const std::vector<char> proper = proper_line_ends(m, g);
+    std::vector<char> singular(m.number_of_vertices(), 0);
+    for(const Singular_edge& e : g.edges) singular[e.vertices[0]] = singular[e.vertices[1]] = 1;
+    // the lines with a tangent end, and through their vertices the pairs of neighbours
+    // along them (a node where two such lines meet takes the pair of the two)
+    std::set<int> improper;
+    const std::vector<int> network = line_networks(m, g, improper);
+    std::map<int, std::vector<int> > along;
+    for(const Singular_polyline& pl : g.polylines)
+    {
+      if(pl.surface || pl.closed || !improper.count(network[pl.vertices.front()])) continue;
+      bool tangent = false;
+      for(int v : {pl.vertices.front(), pl.vertices.back()}) tangent = tangent || (boundary[v] && !proper[v]);
+      if(!tangent) continue;
+      const std::size_t n = pl.vertices.size();
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const int x = pl.vertices[k];
+        if(boundary[x]) continue;
+        if(k > 0) along[x].push_back(pl.vertices[k - 1]);
+        if(k + 1 < n) along[x].push_back(pl.vertices[k + 1]);
+      }
+    }
+    // the other ends of every interior singular edge at a vertex: at a node the tangent
+    // line may go on along any of them
+    std::map<int, std::vector<int> > around;
+    for(const Singular_edge& e : g.edges)
+      if(!e.surface)
+        for(int k = 0; k < 2; ++k) around[e.vertices[k]].push_back(e.vertices[1 - k]);
+    std::vector<int> layer;
+    std::unique_ptr<Vertex_cell_index> index_ptr;
+    std::set<int> touched;
+    std::size_t done = 0;
+    for(const auto& xa : along)
+    {
+      const int x = xa.first;
+      if(touched.count(x)) continue;
+      if(!index_ptr)
+      {
+        index_ptr.reset(new Vertex_cell_index(m));
+        layer = boundary_layers(m);
+      }
+      if(layer[x] > 2) continue;
+      Vertex_cell_index& index = *index_ptr;
+      bool dropped = false;
+      for(std::size_t a = 0; a < xa.second.size() && !dropped; ++a)
+        for(int q : around[x])
+        {
+          const int p = xa.second[a];
+          if(q == p || touched.count(p) || touched.count(q)) continue;
+          auto allowed = [&](int v) {
+            return v == p || v == q || (layer[v] < layer[x] && !feature[v] && !singular[v]);
+          };
+          const std::vector<int> path = link_path(m, index, x, p, q, allowed);
+          std::vector<Saved_matching> saved;
+          for(int c : index.cells_of(x))
+            for(int i = 0; i < 4; ++i) saved.push_back({c, i, m.matchings[c][i]});
+          dropped = path.size() >= 2 && sweep_fan(m, index, x, path, true);
+          // a node on the surface (a boundary vertex with two interior singular edges) is
+          // what push_nodes_off_surface_step() takes off again: not a drop
+          for(std::size_t j = 0; dropped && j < path.size(); ++j)
+            dropped = layer[path[j]] > 0 || interior_singular_edges_at(m, index, path[j]) < 2;
+          if(!dropped) restore_matchings(m, saved);
+          if(dropped) break;
+        }
+      if(!dropped) continue;
+      ++done;
+      for(int c : index.cells_of(x))
+        for(int v : m.cells[c]) touched.insert(v);
+    }
+    drops += done;
+    if(done == 0)
+    {
+      keep_graph(cache, std::move(g));
+      break;
+    }
+  }
+  return drops;
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE std::size_t drop_tangent_lines(Tetrahedral_mesh& m) { return internal::drop_tangent_lines_step(m, nullptr); }
+
+namespace internal {
 
 inline std::string compound_edge_list(const Singularity_graph& g)
 {
@@ -788,6 +934,12 @@ CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& m, cons
         info.line_lifts += long(l);
         info.cells_added += long(m.number_of_cells() - cells); // rings refined for a lift
         changed += l;
+      }
+      if(o.drop_lines)
+      {
+        const std::size_t d = internal::drop_tangent_lines_step(m, &cache);
+        info.line_drops += long(d);
+        changed += d;
       }
       if(o.push_nodes)
       {
