@@ -10,6 +10,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <random>
 
@@ -188,8 +189,45 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
             << r.report.quality->hausdorff_rel << std::endl;
 }
 
+// A plate thinner than the default hex size (0.06 across, hex size 0.071): with the map's
+// hex sizes from the shape it gets at least two hexes across (a layer of vertices inside)
+// and a valid mesh whose boundary is the plate.
+static void test_thin_plate()
+{
+  const std::string path = "thin_plate.off";
+  {
+    std::ofstream f(path);
+    f << "OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 0.06\n1 0 0.06\n1 1 0.06\n0 1 0.06\n"
+      << "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+  }
+  HM::Pipeline_options o;
+  o.map.hex_sizes_from_shape = true;
+  const HM::Pipeline_result r = HM::run_pipeline(path, o);
+  HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
+  HM_CHECK(r.report.valid);
+  HM_CHECK(HM::check_hex_mesh(r.hexes).valid);
+  long inside = 0;
+  for(const HM::Point_3& p : r.hexes.points)
+  {
+    HM_CHECK(p.z() > -1e-9 && p.z() < 0.06 + 1e-9);
+    inside += p.z() > 0.01 && p.z() < 0.05;
+  }
+  std::cout << "thin plate: " << r.hexes.hexes.size() << " hexes, " << inside << " vertices inside the plate" << std::endl;
+  HM_CHECK(inside > 0);
+  const HM::Hex_quality q = HM::evaluate_hex_quality(r.hexes, &r.surface);
+  HM_CHECK(q.sj_min > 0.9);
+  // sizes that do not fit the mesh are refused, not read out of bounds
+  HM::Map_options bad;
+  bad.cell_hex_sizes.assign(r.tets.number_of_cells() + 1, 0.05);
+  HM_CHECK_THROWS(HM::compute_integer_grid_map(r.tets, r.singularities_after, bad), HM::INVALID_ARGUMENT);
+  bad.cell_hex_sizes.assign(r.tets.number_of_cells(), 0.05);
+  bad.cell_hex_sizes.back() = -1;
+  HM_CHECK_THROWS(HM::compute_integer_grid_map(r.tets, r.singularities_after, bad), HM::INVALID_ARGUMENT);
+}
+
 int main()
 {
+  test_thin_plate();
   check_curved("shape:torus", 0.03, 0);
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);
   // the default tet size: one flipped map cell until separate_singular_lines()

@@ -73,6 +73,16 @@ struct Map_options
   bool separate_lines = true;
   /// `run_pipeline()` applies `split_boundary_spanning_edges()` before those
   bool split_boundary_spanning = true;
+  /// the target hex edge length per cell (absolute, in the order of
+  /// `Tetrahedral_mesh::cells`); empty: `hex_size` everywhere.  The map's gradient targets
+  /// are the frames over these lengths, so a thin part gets its own, smaller hexes
+  std::vector<double> cell_hex_sizes;
+  /// `run_pipeline()` fills `cell_hex_sizes` from the shape: at most half the local
+  /// thickness of the solid (at least two hexes across a thin part, and no finer than a
+  /// quarter of `hex_size`), growing with the distance from the surface.  Off by default:
+  /// the thickness rays near concave creases ask for small hexes where the part is not
+  /// thin, which made fandisk's map fold more (see the manual's "Sizes from the shape")
+  bool hex_sizes_from_shape = false;
 };
 
 /// \ingroup PkgHexahedralMeshingRef

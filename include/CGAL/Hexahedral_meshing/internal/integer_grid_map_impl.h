@@ -149,6 +149,14 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     throw Error(MAP_FAILED, "integer-grid map: the mesh has no frames or matchings (run the field stage first)");
   const double h = options.hex_size > 0 ? options.hex_size : 0.05 * m.bbox_diagonal();
   if(!(h > 0) || !std::isfinite(h)) throw Error(INVALID_ARGUMENT, "integer-grid map: the hex size must be positive");
+  if(!options.cell_hex_sizes.empty())
+  {
+    if(options.cell_hex_sizes.size() != std::size_t(nc))
+      throw Error(INVALID_ARGUMENT, "integer-grid map: cell_hex_sizes has " + std::to_string(options.cell_hex_sizes.size()) +
+                                      " entries for " + std::to_string(nc) + " cells");
+    for(double s : options.cell_hex_sizes)
+      if(!(s > 0) || !std::isfinite(s)) throw Error(INVALID_ARGUMENT, "integer-grid map: every cell hex size must be positive");
+  }
 
   Integer_grid_map map;
   map.hex_size = h;
@@ -183,7 +191,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   timer.reset();
 
   // 5. energy and continuous solve
-  const Map_energy E(m, map, X, h);
+  const Map_energy E(m, map, X, h, options.cell_hex_sizes);
   Sparse_cholesky chol;
   const Eigen::VectorXd y0 = solve_continuous_map(E, chol, info, timer);
   info.seconds_factor = timer.time();

@@ -53,7 +53,9 @@ struct Map_energy
   const Map_variables* X = nullptr;
   mutable std::vector<double> xvalue; // scratch: every copy coordinate of the last evaluation
 
-  Map_energy(const Tetrahedral_mesh& m, const Integer_grid_map& map, const Map_variables& vars, double hex_size)
+  // `sizes`, if not empty, the target edge length of every cell (else `hex_size` for all)
+  Map_energy(const Tetrahedral_mesh& m, const Integer_grid_map& map, const Map_variables& vars, double hex_size,
+             const std::vector<double>& sizes = std::vector<double>())
     : h(hex_size), X(&vars)
   {
     const int nc = int(m.number_of_cells());
@@ -66,7 +68,8 @@ struct Map_energy
       total_volume += vols[c];
     }
     for(int c = 0; c < nc; ++c)
-      targets[c] = (m.frames[c] * Octahedral_group::to_matrix3d(map.alignment[c])).transpose() / h;
+      targets[c] = (m.frames[c] * Octahedral_group::to_matrix3d(map.alignment[c])).transpose() /
+                   (sizes.empty() ? h : sizes[c]);
   }
 
   int cells() const { return int(vols.size()); }

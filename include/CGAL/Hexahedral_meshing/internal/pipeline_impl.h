@@ -12,6 +12,7 @@
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
+#include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/assertions.h>
@@ -359,6 +360,26 @@ struct Pipeline_run
                  internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
   }
 
+  // per cell, at most half the local thickness (two hexes across a thin part), graded away
+  // from the surface as the tet sizes are
+  void set_hex_sizes_from_shape(Map_options& mo)
+  {
+    const internal::Thickness_sizing sizing(r.surface, mo.hex_size, 0.25 * mo.hex_size, 0.5, 0.5, false);
+    mo.cell_hex_sizes.resize(r.tets.number_of_cells());
+    double smallest = mo.hex_size;
+    long smaller = 0;
+    for(std::size_t c = 0; c < r.tets.cells.size(); ++c)
+    {
+      const auto& t = r.tets.cells[c];
+      const Point_3 p = CGAL::centroid(r.tets.points[t[0]], r.tets.points[t[1]], r.tets.points[t[2]], r.tets.points[t[3]]);
+      mo.cell_hex_sizes[c] = sizing(p);
+      smallest = (std::min)(smallest, mo.cell_hex_sizes[c]);
+      smaller += mo.cell_hex_sizes[c] < mo.hex_size;
+    }
+    rep.details.emplace_back("map_hex_size_smallest", smallest / r.tets.bbox_diagonal());
+    rep.details.emplace_back("map_cells_with_smaller_hexes", double(smaller));
+  }
+
   // the integer-grid map, after the mesh preparations; throws if cells are flipped
   void map()
   {
@@ -379,6 +400,8 @@ struct Pipeline_run
     // the splits above add cells: the report describes the mesh the map is on
     rep.tets = long(r.tets.number_of_cells());
     rep.tet_vertices = long(r.tets.number_of_vertices());
+    if(mo.hex_sizes_from_shape && mo.cell_hex_sizes.empty() && !r.surface.triangles.empty())
+      set_hex_sizes_from_shape(mo);
     r.map = compute_integer_grid_map(r.tets, r.singularities_after, mo, &r.map_info);
     const Map_info& mi = r.map_info;
     rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,

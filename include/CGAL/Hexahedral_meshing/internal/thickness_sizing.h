@@ -38,8 +38,10 @@ class Thickness_sizing
   typedef CGAL::AABB_tree<Traits> Tree;
 
 public:
+  // `gaps`: the width of the gap in front of a triangle counts too (for tets, which must
+  // keep two parts apart; hexes only need the thickness)
   Thickness_sizing(const Triangle_soup& s, double largest, double smallest, double fraction = 0.4,
-                   double grading = 0.5)
+                   double grading = 0.5, bool gaps = true)
     : largest_(largest), grading_(grading), triangles_(new std::vector<Triangle_3>())
   {
     for(const auto& t : s.triangles)
@@ -49,7 +51,8 @@ public:
     size_.assign(triangles_->size(), largest);
     for(std::size_t f = 0; f < triangles_->size(); ++f)
     {
-      const double w = (std::min)(distance_along_normal(f, -1.), distance_along_normal(f, 1.));
+      const double thickness = distance_along_normal(f, -1.);
+      const double w = gaps ? (std::min)(thickness, distance_along_normal(f, 1.)) : thickness;
       size_[f] = (std::max)(smallest, (std::min)(largest, fraction * w));
     }
   }
