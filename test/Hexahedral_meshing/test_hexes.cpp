@@ -2,7 +2,10 @@
 // hexes with its boundary on the box, the box with a hole, the cylinder, the torus and the
 // sphere valid meshes, the hex count matches the parameter volume, and extraction does not
 // depend on the cell order.
+#include <CGAL/hexahedral_meshing.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/Hexahedral_meshing/hex_extraction.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
 #include <CGAL/Hexahedral_meshing/post_processing.h>
@@ -225,8 +228,75 @@ static void test_thin_plate()
   HM_CHECK_THROWS(HM::compute_integer_grid_map(r.tets, r.singularities_after, bad), HM::INVALID_ARGUMENT);
 }
 
+// The one call gives what the pipeline gives, from every kind of input; bad input gets a
+// report that says why and no hexes.
+static void test_one_call()
+{
+  const HM::Triangle_soup cube = HM::make_analytic_shape("cube");
+  HM::Pipeline_options o;
+  o.tetrahedralization.tet_size = 0.1;
+  o.hex_size = 0.1;
+  const HM::Pipeline_result reference = HM::run_pipeline("shape:cube", o);
+  HM_CHECK(reference.report.valid);
+  // a Surface_mesh
+  CGAL::Surface_mesh<HM::Point_3> sm;
+  std::vector<CGAL::Surface_mesh<HM::Point_3>::Vertex_index> v;
+  for(const HM::Point_3& p : cube.points) v.push_back(sm.add_vertex(p));
+  for(const auto& t : cube.triangles) sm.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  std::vector<std::string> stages;
+  HM::Hex_mesh hexes;
+  const HM::Report rep = HM::hexahedral_mesh(sm, hexes, HM::parameters::hex_size(0.1).tet_size(0.1).progress_callback(
+    [&](const std::string& stage, double, const std::string&) { stages.push_back(stage); }));
+  HM_CHECK(rep.valid);
+  HM_CHECK(rep.errors.empty());
+  HM_CHECK_EQ(hexes.hexes.size(), reference.hexes.hexes.size());
+  HM_CHECK(hexes.points == reference.hexes.points);
+  HM_CHECK(hexes.hexes == reference.hexes.hexes);
+  HM_CHECK_EQ(stages.size(), std::size_t(6));
+  // a polygon soup
+  HM::Hex_mesh from_soup;
+  std::vector<std::vector<std::size_t> > polygons;
+  for(const auto& t : cube.triangles) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  HM_CHECK(HM::hexahedral_mesh_from_polygon_soup(cube.points, polygons, from_soup,
+                                                 HM::parameters::hex_size(0.1).tet_size(0.1)).valid);
+  HM_CHECK(from_soup.hexes == reference.hexes.hexes);
+  // a quad, an index out of range: refused, no hexes
+  polygons.push_back({0, 1, 2, 3});
+  HM::Hex_mesh none = reference.hexes;
+  HM::Report bad = HM::hexahedral_mesh_from_polygon_soup(cube.points, polygons, none);
+  HM_CHECK(!bad.valid);
+  HM_CHECK_EQ(bad.errors.size(), std::size_t(1));
+  HM_CHECK(bad.errors.front().find("4 vertices") != std::string::npos);
+  HM_CHECK(none.hexes.empty() && none.points.empty());
+  polygons.back() = {0, 1, 99};
+  bad = HM::hexahedral_mesh_from_polygon_soup(cube.points, polygons, none);
+  HM_CHECK(!bad.valid && bad.errors.front().find("point 99") != std::string::npos);
+  // a tet mesh as raw arrays: the same hexes as from the surface it came from
+  HM::Pipeline_options tets_only = o;
+  tets_only.stop_after = HM::STAGE_TETS;
+  const HM::Pipeline_result t = HM::run_pipeline("shape:cube", tets_only);
+  HM::Tetrahedral_mesh raw;
+  raw.points = t.tets.points;
+  raw.cells = t.tets.cells;
+  HM::Hex_mesh from_tets;
+  HM_CHECK(HM::hexahedral_mesh(raw, from_tets, HM::parameters::hex_size(0.1)).valid);
+  HM_CHECK(!from_tets.hexes.empty());
+  // a degenerate tet (four coplanar corners): a clear error, no hexes
+  raw.points.push_back(HM::Point_3(0.5, 0.5, 0.5));
+  raw.points.push_back(HM::Point_3(0.6, 0.5, 0.5));
+  raw.points.push_back(HM::Point_3(0.7, 0.5, 0.5));
+  raw.points.push_back(HM::Point_3(0.8, 0.5, 0.5));
+  const int n = int(raw.points.size());
+  raw.cells.push_back({{n - 4, n - 3, n - 2, n - 1}});
+  bad = HM::hexahedral_mesh(raw, from_tets);
+  HM_CHECK(!bad.valid && !bad.errors.empty() && from_tets.hexes.empty());
+  std::cout << "one call: " << hexes.hexes.size() << " hexes from a Surface_mesh, the soup and the pipeline alike; "
+            << "degenerate tet: " << bad.errors.front() << std::endl;
+}
+
 int main()
 {
+  test_one_call();
   test_thin_plate();
   check_curved("shape:torus", 0.03, 0);
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);

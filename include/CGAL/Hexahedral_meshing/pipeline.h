@@ -114,6 +114,17 @@ struct Pipeline_result
 /// `code` and `report.errors` tell (input problems have `is_input_error(code)`).
 CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input_file, const Pipeline_options& options);
 
+/// \ingroup PkgHexahedralMeshingRef
+/// the same on a closed triangle surface given as data (see `Triangle_soup`); the report's
+/// `input` is "surface"
+CGAL_HM_INLINE Pipeline_result run_pipeline(const Triangle_soup& surface, const Pipeline_options& options);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the same on a tetrahedral mesh given as data: raw arrays (`points` and `cells` only) are
+/// prepared with `prepare_tetrahedral_mesh()` first, which refuses degenerate cells and
+/// reorients inverted ones with a warning; the report's `input` is "tetrahedral mesh"
+CGAL_HM_INLINE Pipeline_result run_pipeline(const Tetrahedral_mesh& tets, const Pipeline_options& options);
+
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 

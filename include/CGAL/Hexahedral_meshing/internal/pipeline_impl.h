@@ -165,6 +165,11 @@ struct Pipeline_run
   double memory_limit = 0;
   CGAL::Real_timer timer;
 
+  // the input when it is data rather than the file `input` names (then `input` is only
+  // the name messages use)
+  const Triangle_soup* surface_input = nullptr;
+  const Tetrahedral_mesh* tets_input = nullptr;
+
   Pipeline_run(const std::string& in, const Pipeline_options& opt, Pipeline_result& res)
     : input(in), o(opt), r(res), rep(res.report)
   {}
@@ -179,14 +184,35 @@ struct Pipeline_run
     if(o.progress) o.progress(stage_name(s), seconds, summary);
   }
 
-  // the tet mesh: a surface meshed (checked against the memory limit first) or a tet mesh read
+  // the tet mesh: a surface meshed (checked against the memory limit first) or a tet mesh
+  // read or given
   void tets()
   {
   timer.start();
-  const bool analytic = input.compare(0, 6, "shape:") == 0;
-  if(analytic || IO::is_surface_file(input))
+  if(surface_input)
+    tets_from_surface(*surface_input);
+  else if(tets_input)
+    tets_from_mesh(*tets_input);
+  else if(input.compare(0, 6, "shape:") == 0)
+    tets_from_surface(make_analytic_shape(input.substr(6)));
+  else if(IO::is_surface_file(input))
+    tets_from_surface(IO::read_surface(input));
+  else if(IO::is_volume_mesh_file(input))
   {
-    Triangle_soup soup = analytic ? make_analytic_shape(input.substr(6)) : IO::read_surface(input);
+    // the reader holds the text and the parsed mesh: about three times the file's size
+    struct stat st;
+    if(::stat(input.c_str(), &st) == 0)
+      internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
+                             3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
+    tets_from_mesh(IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings));
+  }
+  else
+    throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
+  finish_tets();
+  }
+
+  void tets_from_surface(const Triangle_soup& soup)
+  {
     rep.warnings.insert(rep.warnings.end(), soup.warnings.begin(), soup.warnings.end());
     const double expected_tets = estimate_number_of_tets(soup, o.tetrahedralization.tet_size);
     rep.details.emplace_back("estimated_tets", expected_tets);
@@ -210,20 +236,23 @@ struct Pipeline_run
     rep.details.emplace_back("estimated_tets_graded", info.estimated_tets);
     rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
   }
-  else if(IO::is_volume_mesh_file(input))
+
+  // a tet mesh read or given: raw arrays are prepared (adjacency, checks, features)
+  void tets_from_mesh(const Tetrahedral_mesh& tets)
   {
-    // the reader holds the text and the parsed mesh: about three times the file's size
-    struct stat st;
-    if(::stat(input.c_str(), &st) == 0)
-      internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
-                             3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
-    r.tets = IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings);
+    r.tets = tets;
+    if(r.tets.neighbors.size() != r.tets.cells.size())
+    {
+      const Tetrahedral_mesh_preparation prep = prepare_tetrahedral_mesh(r.tets, o.tetrahedralization.feature_angle);
+      rep.warnings.insert(rep.warnings.end(), prep.warnings.begin(), prep.warnings.end());
+    }
     internal::check_memory(input + ": " + std::to_string(r.tets.number_of_cells()) + " tets",
                            estimate_pipeline_memory(double(r.tets.number_of_cells())), memory_limit, "use a coarser tet mesh");
     r.surface = boundary_surface(r.tets);
   }
-  else
-    throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
+
+  void finish_tets()
+  {
   const double t_tets = timer.time();
   rep.details.emplace_back("estimated_memory_mb", estimate_pipeline_memory(double(r.tets.number_of_cells())) / (1 << 20));
   if(std::isfinite(memory_limit)) rep.details.emplace_back("memory_limit_mb", memory_limit / (1 << 20));
@@ -475,13 +504,14 @@ struct Pipeline_run
 
 } // namespace internal
 
-CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
+namespace internal {
+
+// every stage the options ask for, on the input `run` was given; errors into the report
+inline void run_stages(Pipeline_run& run, const std::string& input, const Pipeline_options& o, Pipeline_result& r)
 {
-  Pipeline_result r;
   Report& rep = r.report;
   rep.input = input;
   rep.stop_after = stage_name(o.stop_after);
-  internal::Pipeline_run run(input, o, r);
   try
   {
     if(!(o.hex_size > 0) || !(o.hex_size <= 1))
@@ -493,15 +523,15 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
     // refuse what cannot fit before allocating it, rather than being killed half-way
     run.memory_limit = o.memory_limit_mb > 0 ? o.memory_limit_mb * (1 << 20) : available_memory_bytes();
     run.tets();
-    if(o.stop_after == STAGE_TETS) return r;
+    if(o.stop_after == STAGE_TETS) return;
     run.field();
-    if(o.stop_after == STAGE_FIELD) return r;
+    if(o.stop_after == STAGE_FIELD) return;
     run.singularities();
-    if(o.stop_after == STAGE_SINGULARITIES) return r;
+    if(o.stop_after == STAGE_SINGULARITIES) return;
     run.correction();
-    if(o.stop_after == STAGE_CORRECTION) return r;
+    if(o.stop_after == STAGE_CORRECTION) return;
     run.map();
-    if(o.stop_after == STAGE_MAP) return r;
+    if(o.stop_after == STAGE_MAP) return;
     run.hexes();
   }
   catch(const Error& e)
@@ -527,6 +557,35 @@ CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipe
   }
   // the peak of the whole run, also when a stage failed (then no stage recorded it)
   rep.details.emplace_back("peak_memory_mb", peak_resident_memory_bytes() / (1 << 20));
+}
+
+} // namespace internal
+
+CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
+{
+  Pipeline_result r;
+  internal::Pipeline_run run(input, o, r);
+  internal::run_stages(run, input, o, r);
+  return r;
+}
+
+CGAL_HM_INLINE Pipeline_result run_pipeline(const Triangle_soup& surface, const Pipeline_options& o)
+{
+  Pipeline_result r;
+  const std::string name = "surface";
+  internal::Pipeline_run run(name, o, r);
+  run.surface_input = &surface;
+  internal::run_stages(run, name, o, r);
+  return r;
+}
+
+CGAL_HM_INLINE Pipeline_result run_pipeline(const Tetrahedral_mesh& tets, const Pipeline_options& o)
+{
+  Pipeline_result r;
+  const std::string name = "tetrahedral mesh";
+  internal::Pipeline_run run(name, o, r);
+  run.tets_input = &tets;
+  internal::run_stages(run, name, o, r);
   return r;
 }
 
