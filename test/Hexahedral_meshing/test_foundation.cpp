@@ -840,7 +840,7 @@ static void test_parameters_and_report()
   HM_CHECK(j.find("\"hexes\": null") != std::string::npos);
   HM_CHECK(j.find("\"hausdorff_rel\": null") != std::string::npos); // NaN is not JSON
   HM_CHECK(j.find("{\"name\": \"tets\", \"seconds\": 1.5}") != std::string::npos);
-  HM_CHECK(HM::is_input_error(HM::PARSE_ERROR) && !HM::is_input_error(HM::NOT_IMPLEMENTED) &&
+  HM_CHECK(HM::is_input_error(HM::PARSE_ERROR) && !HM::is_input_error(HM::MAP_FAILED) &&
            !HM::is_input_error(HM::SUCCESS));
   HM_CHECK(std::string(HM::error_code_name(HM::SELF_INTERSECTING)) == "self-intersecting surface");
 }

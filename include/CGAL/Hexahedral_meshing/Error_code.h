@@ -32,7 +32,6 @@ enum Error_code
   FIRST_STAGE_FAILURE = 100,
   MESHING_FAILED = FIRST_STAGE_FAILURE, ///< Mesh_3 did not produce a valid tet mesh
   REPAIR_FAILED,         ///< the surface could not be repaired
-  NOT_IMPLEMENTED,       ///< the requested stage does not exist yet
   CORRECTION_FAILED,     ///< an inadmissible singularity could not be corrected
   MAP_FAILED,            ///< no valid integer-grid map
   EXTRACTION_FAILED,     ///< hex extraction failed
@@ -61,7 +60,6 @@ inline const char* error_code_name(Error_code code)
   case INVALID_ARGUMENT:   return "invalid argument";
   case MESHING_FAILED:     return "tetrahedral meshing failed";
   case REPAIR_FAILED:      return "surface repair failed";
-  case NOT_IMPLEMENTED:    return "not implemented";
   case CORRECTION_FAILED:  return "singularity correction failed";
   case MAP_FAILED:         return "integer-grid map failed";
   case EXTRACTION_FAILED:  return "hex extraction failed";

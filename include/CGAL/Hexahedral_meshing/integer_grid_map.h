@@ -92,8 +92,6 @@ struct Map_options
 /// `f_n = R^T f_c + g` with `R = transitions[c][i]` and `g = translations[c][i]`.
 struct Integer_grid_map
 {
-  /// the target edge length h used
-  double hex_size = 0;
   /// per cell: (u, v, w) at its four corners, in the order of `Tetrahedral_mesh::cells`
   std::vector<std::array<Eigen::Vector3d, 4> > parameters;
   /// per cell: the frame re-expression P_c of the tree alignment

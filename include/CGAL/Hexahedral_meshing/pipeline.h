@@ -3,8 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The whole pipeline on fixed types, as the `hexmesh` tool runs it: read, tetrahedralize,
-// frame field, singularities, correction, map, hexes.  Stages that do not exist yet say
-// so (Error_code NOT_IMPLEMENTED); nothing fakes a result.
+// frame field, singularities, correction, map, hexes.  A stage that fails says why in the
+// report; nothing fakes a result.
 
 #ifndef CGAL_HEXAHEDRAL_MESHING_PIPELINE_H
 #define CGAL_HEXAHEDRAL_MESHING_PIPELINE_H

@@ -159,7 +159,6 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   }
 
   Integer_grid_map map;
-  map.hex_size = h;
   map.alignment.assign(nc, OG::identity);
   map.transitions.assign(nc, {{OG::identity, OG::identity, OG::identity, OG::identity}});
   map.translations.assign(nc, {});
