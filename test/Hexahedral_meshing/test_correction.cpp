@@ -465,15 +465,14 @@ static void test_push_nodes()
     HM::compute_matchings(m);
     return m;
   };
+  // boundary vertices other than corners (smooth ones and those on a feature curve)
   auto nodes_on_surface = [](const HM::Tetrahedral_mesh& m, const HM::Singularity_graph& g) {
     const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);
-    std::set<int> feature;
-    for(const auto& f : m.feature_edges) feature.insert({f[0], f[1]});
     std::map<int, std::vector<const HM::Singular_edge*> > at;
     for(const HM::Singular_edge& e : g.edges)
       if(!e.surface)
         for(int v : e.vertices)
-          if(boundary[v] && !feature.count(v)) at[v].push_back(&e);
+          if(boundary[v] && !m.is_feature_corner(v)) at[v].push_back(&e);
     return at;
   };
   HM::Correction_options off;

@@ -52,7 +52,8 @@ struct Correction_options
   /// (`lift_singular_lines()`)
   bool lift_lines = true;
   /// move nodes of the line network off the surface: where two or more interior singular
-  /// edges end at a smooth boundary vertex, the lines are swept to one interior vertex of
+  /// edges end at a boundary vertex other than a corner (smooth, or on a feature curve: the
+  /// corpus's `handle` has nodes on the crease round its stem), the lines are swept to one interior vertex of
   /// its ring and a single edge carries their product to the surface.  A node on the
   /// surface ties every line of its network to the boundary plane there, which flattens the
   /// cells between them in the map

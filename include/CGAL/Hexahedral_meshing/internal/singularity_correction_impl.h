@@ -493,7 +493,6 @@ inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* c
     const std::size_t cells_at_start = m.cells.size();
     Singularity_graph g = take_graph(m, cache);
     const std::vector<char> boundary = boundary_vertex_flags(m);
-    const std::vector<char> keep = feature_vertex_flags(m);
     std::vector<char> singular(m.number_of_vertices(), 0);
     std::map<int, std::vector<int> > ends; // boundary vertex -> the other ends of its interior singular edges
     for(const Singular_edge& e : g.edges)
@@ -512,7 +511,7 @@ inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* c
     for(const auto& xe : ends)
     {
       const int x = xe.first;
-      if(xe.second.size() < 2 || keep[x] || touched.count(x)) continue;
+      if(xe.second.size() < 2 || m.is_feature_corner(int(x)) || touched.count(x)) continue;
       bool near = false;
       for(int p : xe.second) near = near || touched.count(p);
       if(near) continue;
