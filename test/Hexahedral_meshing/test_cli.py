@@ -67,7 +67,8 @@ def main():
             name = os.path.basename(path)
             check(r.returncode == 2, "%s: exit code %d (expected 2); stderr: %s" % (name, r.returncode, r.stderr.strip()))
             check(len(lines) == 1, "%s: expected one line on stderr, got %d" % (name, len(lines)))
-            check(len(lines) == 1 and len(lines[0]) > len("hexmesh: ") + 10, "%s: message too short" % name)
+            check(len(lines) == 1 and lines[0].startswith("hexmesh: ") and name in lines[0],
+                  "%s: the message names the file" % name)
             check(os.listdir(out_dir) == [], "%s: files written: %s" % (name, os.listdir(out_dir)))
             print("%-32s exit %d  %s" % (name, r.returncode, lines[0] if lines else ""))
             shutil.rmtree(out_dir)
@@ -125,7 +126,10 @@ def main():
             sa = rep["singularities_after"]
             check(sa is not None and sa["compound"] == 0 and sa["zigzag_inner"] + sa["zigzag_surface"] == 0,
                   "%s: corrected" % model)
-            check(rep["correction"] is not None and rep["correction"]["compound_splits"] >= 0, "%s: correction counts" % model)
+            # a split consumes a compound edge, and a zigzag removal creates at most one
+            c, sb = rep["correction"], rep["singularities_before"]
+            check(c is not None and c["compound_splits"] <= sb["compound"] + c["zigzag_removals"],
+                  "%s: correction counts" % model)
             with open(out + ".singularities.vtk") as f:
                 vtk = f.read()
             stage = vtk.split("SCALARS stage int 1\nLOOKUP_TABLE default\n")[1].split()

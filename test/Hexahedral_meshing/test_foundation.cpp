@@ -282,7 +282,12 @@ static void test_surface_readers()
     HM_CHECK_EQ(lo, 0.);
     HM_CHECK((hi == 1. || hi == 2.));
   }
-  HM_CHECK(!HM::IO::read_surface(tmp + "quads.off").warnings.empty()); // fan triangulation noted
+  {
+    // the cube's six quads fan-triangulated, and said so
+    const std::vector<std::string> w = HM::IO::read_surface(tmp + "quads.off").warnings;
+    HM_CHECK_EQ(w.size(), std::size_t(1));
+    HM_CHECK(!w.empty() && w.front() == "6 polygons with more than 3 corners were fan-triangulated");
+  }
   HM_CHECK(HM::IO::is_surface_file("A.STL") && HM::IO::is_surface_file("x.Ply") && !HM::IO::is_surface_file("x.mesh"));
 }
 
@@ -347,7 +352,8 @@ static void test_bad_surfaces()
     HM::Triangle_soup s = HM::IO::read_surface(tmp + "inward.off");
     HM::Surface_check c = HM::check_surface(s);
     HM_CHECK(c.ok());
-    HM_CHECK(!s.warnings.empty());
+    HM_CHECK_EQ(s.warnings.size(), std::size_t(1));
+    HM_CHECK(!s.warnings.empty() && s.warnings.front() == "4 triangles were reversed to orient the surface outward");
     // outward: the first triangle is now (0, 2, 1) up to rotation
     const auto& t = s.triangles[0];
     HM_CHECK(CGAL::orientation(s.points[t[0]], s.points[t[1]], s.points[t[2]], Point_3(0.2, 0.2, 0.2)) == CGAL::NEGATIVE);
@@ -437,7 +443,10 @@ static void test_tet_checks()
     HM::Tetrahedral_mesh m = mesh({{{0, 2, 1, 3}}});
     HM::Tetrahedral_mesh_preparation log = HM::prepare_tetrahedral_mesh(m);
     HM_CHECK_EQ(log.reoriented_cells, std::size_t(1));
-    HM_CHECK(!log.warnings.empty());
+    // (the helper's three spare points are dropped first)
+    const std::vector<std::string> expected = {"3 unused vertices removed",
+                                               "1 of 1 tetrahedra were inverted and have been reoriented"};
+    HM_CHECK(log.warnings == expected);
   }
   {
     // two tets on the same side of their common facet: overlap
@@ -630,7 +639,8 @@ static void test_tet_io()
     std::vector<std::string> warnings;
     HM::Tetrahedral_mesh r = HM::IO::read_tetrahedral_mesh(tmp + "v51.vtk", 60., &warnings);
     HM_CHECK_EQ(r.cells.size(), std::size_t(1));
-    HM_CHECK(!warnings.empty()); // the ignored triangle
+    HM_CHECK_EQ(warnings.size(), std::size_t(1)); // the ignored triangle
+    HM_CHECK(!warnings.empty() && warnings.front() == "1 non-tetrahedral cells ignored");
   }
   // Medit with all inverted cells (reoriented), 1-based indices, extra sections
   write_text("inv.mesh", "MeshVersionFormatted 2\nDimension\n3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
@@ -639,7 +649,7 @@ static void test_tet_io()
     std::vector<std::string> warnings;
     HM::Tetrahedral_mesh r = HM::IO::read_tetrahedral_mesh(tmp + "inv.mesh", 60., &warnings);
     HM_CHECK_EQ(r.cells.size(), std::size_t(2));
-    HM_CHECK(!warnings.empty());
+    HM_CHECK(!warnings.empty() && warnings.front() == "2 of 2 tetrahedra were inverted and have been reoriented");
     HM_CHECK(HM::check_tetrahedral_mesh(r).valid);
   }
   // bad tet files
