@@ -11,13 +11,12 @@
 #define CGAL_HEXAHEDRAL_MESHING_MEMORY_ESTIMATE_H
 
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+#include <CGAL/Hexahedral_meshing/internal/system_memory.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 
 namespace CGAL {
@@ -85,51 +84,13 @@ inline double estimate_pipeline_memory(double tets)
 /// neither can be read (non-Linux systems), so that nothing is refused there.
 inline double available_memory_bytes()
 {
-  double avail = std::numeric_limits<double>::infinity();
-  {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    double kb;
-    std::string unit;
-    while(in >> key >> kb)
-    {
-      std::getline(in, unit);
-      if(key == "MemAvailable:") { avail = kb * 1024.; break; }
-    }
-  }
-  auto read_number = [](const char* file, double& x) {
-    std::ifstream in(file);
-    std::string s;
-    if(!(in >> s) || s == "max") return false;
-    std::istringstream is(s);
-    return bool(is >> x);
-  };
-  double limit, used;
-  if(read_number("/sys/fs/cgroup/memory.max", limit) && read_number("/sys/fs/cgroup/memory.current", used))
-    avail = (std::min)(avail, (std::max)(0., limit - used));
-  else if(read_number("/sys/fs/cgroup/memory/memory.limit_in_bytes", limit) &&
-          read_number("/sys/fs/cgroup/memory/memory.usage_in_bytes", used) && limit < 1e18)
-    avail = (std::min)(avail, (std::max)(0., limit - used));
-  return avail;
+  return (std::min)(internal::meminfo_available_bytes(), internal::cgroup_available_bytes());
 }
 
 /// \ingroup PkgHexahedralMeshingRef
 /// the peak resident memory of this process so far, in bytes (`VmHWM` of
 /// `/proc/self/status`); 0 where it cannot be read
-inline double peak_resident_memory_bytes()
-{
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while(std::getline(in, line))
-    if(line.compare(0, 6, "VmHWM:") == 0)
-    {
-      std::istringstream is(line.substr(6));
-      double kb = 0;
-      is >> kb;
-      return kb * 1024.;
-    }
-  return 0;
-}
+inline double peak_resident_memory_bytes() { return internal::status_peak_resident_bytes(); }
 
 } // namespace Hexahedral_meshing
 } // namespace CGAL
