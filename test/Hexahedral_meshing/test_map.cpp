@@ -50,7 +50,7 @@ static void test_cube_affine()
     for(auto& p : m.points) p = HM::Point_3(p.x() * side / n, p.y() * side / n, p.z() * side / n);
     const HM::Singularity_graph g = HM::compute_singularity_graph(m);
     HM::Map_info info;
-    const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_size(side / n), &info);
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_edge_length(side / n), &info);
     HM_CHECK_EQ(info.cut_facets, 0L);      // identity matchings everywhere: nothing to cut
     HM_CHECK_EQ(info.flipped_cells, 0L);
     HM_CHECK_EQ(info.degenerate_cells, 0L);
@@ -204,7 +204,7 @@ static void test_models()
     Prepared p = prepare(md.surface, md.tet_size);
     HM::Map_info info;
     const double h = 0.1 * p.mesh.bbox_diagonal();
-    const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+    const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_edge_length(h), &info);
     std::cout << md.name << ": " << p.mesh.cells.size() << " tets, " << info.free_variables << " unknowns, "
               << info.integer_variables << " integer, " << info.patches << " patches, flipped " << info.flipped_cells
               << ", degenerate " << info.degenerate_cells << " (pinned by the constraints " << info.pinned_cells
@@ -253,7 +253,7 @@ static void test_models()
     {
       check_classes_kept(p.mesh, map);
       // determinism: the same input gives the same map
-      const HM::Integer_grid_map again = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h));
+      const HM::Integer_grid_map again = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_edge_length(h));
       HM_CHECK(again.parameters == map.parameters);
     }
   }
@@ -429,7 +429,7 @@ static void test_pinned_cells()
   HM_CHECK_EQ(sheet, 2);
   const HM::Singularity_graph g = HM::compute_singularity_graph(m);
   HM::Map_info info;
-  const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_size(1.), &info);
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, HM::parameters::hex_edge_length(1.), &info);
   std::cout << "pinned line: " << info.pinned_cells << " pinned, " << info.degenerate_cells << " degenerate, "
             << info.flipped_cells << " flipped" << std::endl;
   HM_CHECK(info.pinned_cells > 0);
@@ -642,7 +642,7 @@ static void test_rounding_without_collapse()
   Prepared p = prepare(HM::IO::read_surface(data_dir + "/corpus/u.off"), 0.03);
   HM::Map_info info;
   const double h = 0.05 * p.mesh.bbox_diagonal();
-  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_edge_length(h), &info);
   std::cout << "u: continuous map flipped " << info.flipped_cells_continuous << ", collapsed after the plain rounding "
             << info.collapsed_cells_plain << ", after the guarded one " << info.collapsed_cells_guarded
             << "; flipped " << info.flipped_cells << ", degenerate " << info.degenerate_cells << std::endl;
@@ -665,10 +665,10 @@ static void test_boundary_spanning_splits()
   Prepared before = prepare(torus, 0.03, HM::Correction_options(), 30., true, false);
   HM::Map_info b;
   const double h = 0.05 * before.mesh.bbox_diagonal();
-  HM::compute_integer_grid_map(before.mesh, before.graph, HM::parameters::hex_size(h), &b);
+  HM::compute_integer_grid_map(before.mesh, before.graph, HM::parameters::hex_edge_length(h), &b);
   Prepared p = prepare(torus, 0.03);
   HM::Map_info info;
-  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_size(h), &info);
+  const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_edge_length(h), &info);
   std::cout << "torus: pinned " << b.pinned_cells << " without the splits, " << info.pinned_cells << " with them ("
             << p.mesh.cells.size() - before.mesh.cells.size() << " cells more); flipped " << info.flipped_cells
             << std::endl;

@@ -198,7 +198,7 @@ static void test_feature_curves()
   }
   // the same with named parameters
   const std::vector<HM::Feature_curve> np_curves =
-    HM::detect_feature_curves(prism, HM::parameters::feature_angle(30.).hex_size(0.8));
+    HM::detect_feature_curves(prism, HM::parameters::feature_angle(30.).hex_edge_length(0.8));
   HM_CHECK_EQ(np_curves.size(), curves.size());
   o.scale = 0.2;
   curves = HM::detect_feature_curves(prism, o, &info);

@@ -84,8 +84,9 @@ CGAL_HM_INLINE std::vector<Feature_curve> detect_feature_curves(const Triangle_s
                                                                 Feature_curve_info* info = nullptr);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// the same with named parameters: `feature_angle` (degrees) and `hex_size` (the absolute
-/// length scale, `Feature_curve_options::scale`)
+/// the same with named parameters: `feature_angle` (degrees) and `hex_edge_length` (the
+/// absolute length scale, `Feature_curve_options::scale`; `hex_size` is always relative to
+/// the diagonal in this package)
 template <typename NamedParameters = parameters::Default_named_parameters>
 std::vector<Feature_curve> detect_feature_curves(const Triangle_soup& surface,
                                                  const NamedParameters& np = parameters::default_values(),
@@ -95,7 +96,7 @@ std::vector<Feature_curve> detect_feature_curves(const Triangle_soup& surface,
   using parameters::get_parameter;
   Feature_curve_options o;
   o.feature_angle = choose_parameter(get_parameter(np, internal_np::feature_angle), o.feature_angle);
-  o.scale = choose_parameter(get_parameter(np, internal_np::hex_size), o.scale);
+  o.scale = choose_parameter(get_parameter(np, internal_np::hex_edge_length), o.scale);
   return detect_feature_curves(surface, o, info);
 }
 

@@ -198,7 +198,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
                                                          Map_info* info = nullptr);
 
 /// \ingroup PkgHexahedralMeshingRef
-/// the same with named parameters: `hex_size` (absolute edge length) and
+/// the same with named parameters: `hex_edge_length` (absolute; `hex_size` is always relative
+/// to the diagonal in this package) and
 /// `number_of_iterations` (CGAL's; the stiffening rounds)
 template <typename NamedParameters>
 Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Singularity_graph& graph,
@@ -207,7 +208,7 @@ Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Si
   using parameters::choose_parameter;
   using parameters::get_parameter;
   Map_options o;
-  o.hex_size = choose_parameter(get_parameter(np, internal_np::hex_size), o.hex_size);
+  o.hex_size = choose_parameter(get_parameter(np, internal_np::hex_edge_length), o.hex_size);
   o.stiffening_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                          o.stiffening_rounds);
   return compute_integer_grid_map(mesh, graph, o, info);

@@ -14,6 +14,7 @@ CGAL_HM_add_named_parameter(repair_surface_t, repair_surface)
 CGAL_HM_add_named_parameter(sliver_bound_t, sliver_bound)
 // later stages
 CGAL_HM_add_named_parameter(hex_size_t, hex_size)
+CGAL_HM_add_named_parameter(hex_edge_length_t, hex_edge_length)
 // compute_frame_field()
 CGAL_HM_add_named_parameter(boundary_weight_t, boundary_weight)
 CGAL_HM_add_named_parameter(diffusion_steps_t, diffusion_steps)
