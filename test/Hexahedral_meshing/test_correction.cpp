@@ -30,10 +30,10 @@ static const std::string data_dir = HM_DATA_DIR;
 using hm_test::kuhn_cube;
 using hm_test::random_rotation;
 
-// the interior facets lying in the plane coordinate `axis` = `value` whose centroid passes
-// `inside`, each seen from its cell on the lower side
-template <typename Inside>
-static std::vector<std::pair<int, int> > plane_facets(const HM::Tetrahedral_mesh& m, int axis, double value, Inside inside)
+// the interior facets on the plane level(p) = 0 (exactly) whose centroid passes `inside`,
+// each seen from its cell on the side level < 0
+template <typename Level, typename Inside>
+static std::vector<std::pair<int, int> > level_facets(const HM::Tetrahedral_mesh& m, Level level, Inside inside)
 {
   std::vector<std::pair<int, int> > out;
   for(std::size_t c = 0; c < m.cells.size(); ++c)
@@ -45,13 +45,20 @@ static std::vector<std::pair<int, int> > plane_facets(const HM::Tetrahedral_mesh
       double centroid[3] = {0, 0, 0};
       for(int v : f)
       {
-        on = on && m.points[v][axis] == value;
+        on = on && level(m.points[v]) == 0;
         for(int d = 0; d < 3; ++d) centroid[d] += m.points[v][d] / 3;
       }
-      if(!on || m.points[m.cells[c][i]][axis] > value) continue; // the opposite vertex below
+      if(!on || level(m.points[m.cells[c][i]]) > 0) continue; // the opposite vertex below
       if(inside(centroid)) out.push_back({int(c), i});
     }
   return out;
+}
+
+// the same on the plane coordinate `axis` = `value`
+template <typename Inside>
+static std::vector<std::pair<int, int> > plane_facets(const HM::Tetrahedral_mesh& m, int axis, double value, Inside inside)
+{
+  return level_facets(m, [axis, value](const HM::Point_3& p) { return p[axis] - value; }, inside);
 }
 
 static std::map<std::pair<int, int>, G::Element> all_edge_types(const HM::Tetrahedral_mesh& m)
@@ -387,22 +394,9 @@ static void test_lift()
 static void test_drop_tangent_lines()
 {
   HM::Tetrahedral_mesh m = kuhn_cube(4);
-  std::vector<std::pair<int, int> > sheet;
-  for(std::size_t c = 0; c < m.cells.size(); ++c)
-    for(int i = 0; i < 4; ++i)
-    {
-      if(m.neighbors[c][i] < 0) continue;
-      const std::array<int, 3> f = m.facet(int(c), i);
-      bool on = true;
-      double centroid[3] = {0, 0, 0};
-      for(int v : f)
-      {
-        on = on && m.points[v].x() == m.points[v].y();
-        for(int d = 0; d < 3; ++d) centroid[d] += m.points[v][d] / 3;
-      }
-      const HM::Point_3& o = m.points[m.cells[c][i]]; // the facet seen from the side x < y
-      if(on && o.x() < o.y() && centroid[0] < 1 && centroid[2] > 1 && centroid[2] < 3) sheet.push_back({int(c), i});
-    }
+  // the facets of x = y, seen from the side x < y
+  const auto sheet = level_facets(m, [](const HM::Point_3& p) { return p.x() - p.y(); },
+                                  [](const double* c) { return c[0] < 1 && c[2] > 1 && c[2] < 3; });
   HM_CHECK(!sheet.empty());
   for(const auto& f : sheet) HM::apply_facet_transformation(m, f.first, f.second, G::rotation_about_axis(2, 1));
   const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);

@@ -8,6 +8,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_HEX_QUALITY_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
+#include <CGAL/Hexahedral_meshing/internal/fan_cycle.h>
 
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_traits.h>
@@ -269,17 +270,7 @@ CGAL_HM_INLINE Hex_mesh_check check_hex_mesh(const Hex_mesh& m)
     if(f.empty()) continue;
     ++nbv;
     if(r.non_manifold_boundary_edges) continue;
-    std::sort(f.begin(), f.end());
-    std::size_t steps = 0;
-    int start = f[0].first, cur = start;
-    do
-    {
-      auto it = std::lower_bound(f.begin(), f.end(), std::make_pair(cur, std::numeric_limits<int>::min()));
-      if(it == f.end() || it->first != cur) { steps = f.size() + 1; break; }
-      cur = it->second;
-      ++steps;
-    } while(cur != start && steps <= f.size());
-    if(steps != f.size() && r.non_manifold_vertices++ == 0)
+    if(!internal::is_single_fan_cycle(f) && r.non_manifold_vertices++ == 0)
       problem("boundary vertex " + std::to_string(v) + " is non-manifold");
   }
   r.euler_characteristic = long(nbv) - long(nedges) + long(boundary.size());

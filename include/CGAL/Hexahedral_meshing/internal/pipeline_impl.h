@@ -506,9 +506,14 @@ struct Pipeline_run
 
 namespace internal {
 
-// every stage the options ask for, on the input `run` was given; errors into the report
-inline void run_stages(Pipeline_run& run, const std::string& input, const Pipeline_options& o, Pipeline_result& r)
+// every stage the options ask for, on the file `input` names or on the data given (then
+// `input` is only its name in messages); errors into the report
+inline void run_stages(const std::string& input, const Pipeline_options& o, Pipeline_result& r,
+                       const Triangle_soup* surface = nullptr, const Tetrahedral_mesh* tets = nullptr)
 {
+  Pipeline_run run(input, o, r);
+  run.surface_input = surface;
+  run.tets_input = tets;
   Report& rep = r.report;
   rep.input = input;
   rep.stop_after = stage_name(o.stop_after);
@@ -564,28 +569,21 @@ inline void run_stages(Pipeline_run& run, const std::string& input, const Pipeli
 CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
 {
   Pipeline_result r;
-  internal::Pipeline_run run(input, o, r);
-  internal::run_stages(run, input, o, r);
+  internal::run_stages(input, o, r);
   return r;
 }
 
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Triangle_soup& surface, const Pipeline_options& o)
 {
   Pipeline_result r;
-  const std::string name = "surface";
-  internal::Pipeline_run run(name, o, r);
-  run.surface_input = &surface;
-  internal::run_stages(run, name, o, r);
+  internal::run_stages("surface", o, r, &surface);
   return r;
 }
 
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Tetrahedral_mesh& tets, const Pipeline_options& o)
 {
   Pipeline_result r;
-  const std::string name = "tetrahedral mesh";
-  internal::Pipeline_run run(name, o, r);
-  run.tets_input = &tets;
-  internal::run_stages(run, name, o, r);
+  internal::run_stages("tetrahedral mesh", o, r, nullptr, &tets);
   return r;
 }
 

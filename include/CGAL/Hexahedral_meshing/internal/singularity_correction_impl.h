@@ -96,7 +96,8 @@ inline std::vector<int> link_path(const Tetrahedral_mesh& m, const Vertex_cell_i
 
 // Moves the singularity of x-p across the fan x v_j v_j+1 of `path`, cancelling edge by
 // edge, and checks the result: x-q no longer compound (regular with `clear_x`), x-p and
-// the inner fan edges regular, the path admissible.  On failure the matchings are restored.
+// the inner fan edges regular, the path admissible, and `accept()` if given.  On failure
+// the matchings are restored.
 struct Saved_matching { int cell, facet; G::Element old; };
 
 // the application part of a fan sweep: the facets x path[j] path[j+1] in order, each
@@ -131,7 +132,7 @@ inline void restore_matchings(Tetrahedral_mesh& m, const std::vector<Saved_match
 }
 
 inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, const std::vector<int>& path,
-                      bool clear_x = false)
+                      bool clear_x = false, const std::function<bool()>& accept = std::function<bool()>())
 {
   std::vector<Saved_matching> saved;
   const int p = path.front(), q = path.back();
@@ -146,6 +147,7 @@ inline bool sweep_fan(Tetrahedral_mesh& m, const Vertex_cell_index& index, int x
   if(ok) { state(x, p, singular, compound); ok = !singular; }
   for(std::size_t j = 1; ok && j + 1 < path.size(); ++j) { state(x, path[j], singular, compound); ok = !singular; }
   for(std::size_t j = 0; ok && j + 1 < path.size(); ++j) { state(path[j], path[j + 1], singular, compound); ok = !compound; }
+  if(ok && accept) ok = accept();
   if(!ok) restore_matchings(m, saved);
   return ok;
 }
@@ -579,12 +581,16 @@ inline int interior_singular_edges_at(const Tetrahedral_mesh& m, const Vertex_ce
 // a line stay: a line that leaves the surface along the plane's sheet is meshable
 inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache)
 {
+  // a drop only changes matchings: the surface, the features, the layers and the
+  // vertex -> cells index stay what they are for the whole step
+  const std::vector<char> boundary = boundary_vertex_flags(m);
+  const std::vector<char> feature = feature_vertex_flags(m);
+  std::vector<int> layer;
+  std::unique_ptr<Vertex_cell_index> index_ptr;
   std::size_t drops = 0;
   for(int pass = 0; pass < 100000; ++pass)
   {
     Singularity_graph g = take_graph(m, cache);
-    const std::vector<char> boundary = boundary_vertex_flags(m);
-    const std::vector<char> feature = feature_vertex_flags(m);
     const std::vector<char> proper = proper_line_ends(m, g);
     std::vector<char> singular(m.number_of_vertices(), 0);
     for(const Singular_edge& e : g.edges) singular[e.vertices[0]] = singular[e.vertices[1]] = 1;
@@ -614,8 +620,6 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
     for(const Singular_edge& e : g.edges)
       if(!e.surface)
         for(int k = 0; k < 2; ++k) around[e.vertices[k]].push_back(e.vertices[1 - k]);
-    std::vector<int> layer;
-    std::unique_ptr<Vertex_cell_index> index_ptr;
     std::set<int> touched;
     std::size_t done = 0;
     for(const auto& xa : along)
@@ -628,7 +632,7 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
         layer = boundary_layers(m);
       }
       if(layer[x] > 2) continue;
-      Vertex_cell_index& index = *index_ptr;
+      const Vertex_cell_index& index = *index_ptr;
       bool dropped = false;
       for(std::size_t a = 0; a < xa.second.size() && !dropped; ++a)
         for(int q : around[x])
@@ -639,15 +643,14 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
             return v == p || v == q || (layer[v] < layer[x] && !feature[v] && !singular[v]);
           };
           const std::vector<int> path = link_path(m, index, x, p, q, allowed);
-          std::vector<Saved_matching> saved;
-          for(int c : index.cells_of(x))
-            for(int i = 0; i < 4; ++i) saved.push_back({c, i, m.matchings[c][i]});
-          dropped = path.size() >= 2 && sweep_fan(m, index, x, path, true);
           // a node on the surface (a boundary vertex with two interior singular edges) is
           // what push_nodes_off_surface_step() takes off again: not a drop
-          for(std::size_t j = 0; dropped && j < path.size(); ++j)
-            dropped = layer[path[j]] > 0 || interior_singular_edges_at(m, index, path[j]) < 2;
-          if(!dropped) restore_matchings(m, saved);
+          auto no_surface_node = [&]() {
+            for(int v : path)
+              if(boundary[v] && interior_singular_edges_at(m, index, v) >= 2) return false;
+            return true;
+          };
+          dropped = path.size() >= 2 && sweep_fan(m, index, x, path, true, no_surface_node);
           if(dropped) break;
         }
       if(!dropped) continue;

@@ -8,6 +8,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_SURFACE_REPAIR_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
+#include <CGAL/Hexahedral_meshing/internal/fan_cycle.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -236,19 +237,7 @@ inline bool check_vertex_links(const Triangle_soup& soup, Surface_check& r)
       fan[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
   for(std::size_t v = 0; v < nv; ++v)
   {
-    auto& f = fan[v];
-    std::sort(f.begin(), f.end());
-    // follow a -> b links starting from the first; a single cycle must visit all
-    std::size_t steps = 0;
-    int start = f[0].first, cur = start;
-    do
-    {
-      auto it = std::lower_bound(f.begin(), f.end(), std::make_pair(cur, std::numeric_limits<int>::min()));
-      if(it == f.end() || it->first != cur) { steps = f.size() + 1; break; }
-      cur = it->second;
-      ++steps;
-    } while(cur != start && steps <= f.size());
-    if(steps != f.size())
+    if(!fan[v].empty() && !is_single_fan_cycle(fan[v]))
       return surface_fails(r, INVALID_TOPOLOGY, "non-manifold vertex " + std::to_string(v) +
                   " (several surface sheets meet there)");
   }

@@ -2,9 +2,10 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// A Mesh_3 sizing field from the shape: per surface triangle, the local thickness of the
-// solid and the width of the gap in front of it, by rays along the normal, so that thin
-// parts and narrow gaps get tets small enough to keep the surface's topology.
+// A sizing field from the shape: per surface triangle, the local thickness of the solid and
+// the width of the gap in front of it, by rays along the normal, so that thin parts and
+// narrow gaps get tets small enough to keep the surface's topology (Mesh_3's sizing), and,
+// on request, thin parts hexes small enough to have two across (the map's cell sizes).
 #ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_THICKNESS_SIZING_H
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_THICKNESS_SIZING_H
 
@@ -26,8 +27,9 @@ namespace Hexahedral_meshing {
 namespace internal {
 
 // size(p) = min(largest, s(t) + grading * d(p, t)) with t the surface triangle nearest to p
-// and s(t) = clamp(fraction * min(thickness, gap) at t, smallest, largest): the tets are
-// small at a thin part or a narrow gap and grow with the distance from it
+// and s(t) = clamp(fraction * min(thickness, gap) at t, smallest, largest) (the thickness
+// alone without `gaps`): the size is small at a thin part or a narrow gap and grows with
+// the distance from it
 class Thickness_sizing
 {
   typedef Kernel::Triangle_3 Triangle_3;
