@@ -35,8 +35,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = "<!-- corpus table: benchmark/corpus.py writes from here -->"
 END = "<!-- corpus table: end -->"
 
-# surfaces with self-intersections: refused without --repair (exit 2, the message says so)
-NEEDS_REPAIR = {"elk", "bull", "camel"}
+# surfaces with self-intersections: refused without --repair (exit 2, the message says so);
+# femur's sheets come within 1e-4 of the diagonal of each other, far below any tet size, so
+# only an envelope keeps a tet mesh's topology equal to its surface's
+NEEDS_REPAIR = {"elk", "bull", "camel", "femur"}
 SHAPES = ["cube", "box-with-hole", "cylinder", "torus"]
 
 

@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -263,8 +264,53 @@ static void test_sizes_from_shape()
   HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
 }
 
+// Two cubes 1e-5 of the diagonal apart: no tet size keeps them apart, so the mesh is
+// refused (its boundary's Euler characteristic is not the surface's); with the repair the
+// two are meshed as one envelope, and the log says that the topology changed.  A surface
+// that needs no repair is wrapped only when asked.
+static void test_envelope_of_touching_parts()
+{
+  HM::Triangle_soup a = HM::make_cube_surface(1.0);
+  const HM::Triangle_soup b = HM::make_cube_surface(1.0);
+  const std::size_t n = a.points.size();
+  for(const Point_3& p : b.points) a.points.emplace_back(p.x() + 1.0 + 3e-5, p.y(), p.z());
+  for(const auto& t : b.triangles)
+    a.triangles.push_back({{t[0] + int(n), t[1] + int(n), t[2] + int(n)}});
+  a.name = "two cubes";
+  HM::Triangle_soup checked = a;
+  HM_CHECK(HM::check_surface(checked).ok());
+  HM_CHECK_EQ(HM::check_surface(checked).euler_characteristic, 4L);
+  HM::Tetrahedralization_options o;
+  o.tet_size = 0.1;
+  HM_CHECK_THROWS(HM::tetrahedralize(a, o), HM::MESHING_FAILED);
+  o.repair_surface = true;
+  HM::Tetrahedralization_info info;
+  const HM::Tetrahedral_mesh m = HM::tetrahedralize(a, o, &info);
+  const HM::Tetrahedral_mesh_check c = HM::check_tetrahedral_mesh(m);
+  HM_CHECK(c.valid);
+  HM_CHECK_EQ(c.components, std::size_t(1));
+  HM_CHECK_EQ(c.euler_characteristic, 2L);
+  HM_CHECK_EQ(info.surface.euler_characteristic, 2L);
+  HM_CHECK(std::find(info.log.begin(), info.log.end(),
+                     "repair: the envelope has Euler characteristic 2, the surface 4: the gaps and tunnels narrower "
+                     "than the envelope's alpha are closed") != info.log.end());
+  // wrapping only when asked
+  std::vector<std::string> log;
+  const HM::Triangle_soup cube = HM::make_cube_surface(1.0);
+  HM_CHECK(HM::repair_surface(cube, HM::Surface_repair_options(), &log).triangles == cube.triangles);
+  HM_CHECK(log == std::vector<std::string>(1, "the surface needed no repair"));
+  HM::Surface_repair_options force;
+  force.force_wrap = true;
+  const HM::Triangle_soup wrapped = HM::repair_surface(cube, force, &log);
+  HM::Triangle_soup w = wrapped;
+  HM_CHECK(HM::check_surface(w).ok());
+  HM_CHECK(wrapped.triangles.size() > cube.triangles.size());
+  HM_CHECK(log.size() == 3 && log[1] == "repair: wrapping as asked");
+}
+
 int main()
 {
+  test_envelope_of_touching_parts();
   test_sizes_from_shape();
   test_feature_curves();
   test_analytic_shapes();

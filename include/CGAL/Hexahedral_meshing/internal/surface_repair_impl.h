@@ -326,12 +326,12 @@ CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& input, const Su
   Triangle_soup soup = input;
   soup.warnings.clear();
   Surface_check c = check_surface(soup);
-  if(c.ok())
+  if(c.ok() && !o.force_wrap)
   {
     note("the surface needed no repair");
     return soup;
   }
-  note("repair: " + c.problem);
+  note("repair: " + (c.ok() ? std::string("wrapping as asked") : c.problem));
   if(!o.force_wrap && c.code == SELF_INTERSECTING)
   {
     internal::Surface_mesh sm;

@@ -263,7 +263,7 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   if(info.check.euler_characteristic != euler)
     throw Error(MESHING_FAILED, soup.name + ": the boundary of the tet mesh has Euler characteristic " +
                 std::to_string(info.check.euler_characteristic) + " but the surface has " + std::to_string(euler) +
-                " (thin parts lost or merged; try a smaller --tet-size)");
+                " (thin parts lost or merged; try a smaller --tet-size, or --repair to mesh an envelope)");
   return m;
 }
 
@@ -307,9 +307,14 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     info.log.push_back(std::string("repair: ") + e.what());
     Surface_repair_options ro;
     ro.force_wrap = true;
+    const long euler = info.surface.euler_characteristic;
     soup = repair_surface(surface, ro, &info.log);
     soup.warnings.clear();
     info.surface = check_surface(soup);
+    if(info.surface.euler_characteristic != euler)
+      info.log.push_back("repair: the envelope has Euler characteristic " + std::to_string(info.surface.euler_characteristic) +
+                         ", the surface " + std::to_string(euler) +
+                         ": the gaps and tunnels narrower than the envelope's alpha are closed");
     info.meshed_surface = soup;
     return internal::mesh_checked_surface(soup, info.surface.euler_characteristic, o, info);
   }
