@@ -10,7 +10,9 @@
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
-#include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
+#include <CGAL/Hexahedral_meshing/IO/integer_grid_map_io.h>
+#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
 #include <CGAL/Hexahedral_meshing/internal/io_utils.h>
 
 #ifdef CGAL_LINKED_WITH_TBB

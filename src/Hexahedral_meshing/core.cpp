@@ -9,6 +9,9 @@
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
+#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
+#include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
+#include <CGAL/Hexahedral_meshing/IO/integer_grid_map_io.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/feature_curves.h>

@@ -7,6 +7,8 @@
 
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
+#include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>

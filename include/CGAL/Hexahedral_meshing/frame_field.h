@@ -109,17 +109,6 @@ void compute_frame_field(Tetrahedral_mesh& mesh, const NamedParameters& np)
     compute_frame_field(mesh, o);
 }
 
-namespace IO {
-/// \ingroup PkgHexahedralMeshingIO
-/// reads a frame field: a text file with one line per cell, the nine entries of its 3x3
-/// frame row by row (columns are U, V, W); `#` starts a comment.  The number of frames
-/// must equal the number of cells.  Installs it with `set_frame_field()`.
-CGAL_HM_INLINE void read_frame_field(const std::string& filename, Tetrahedral_mesh& mesh);
-/// \ingroup PkgHexahedralMeshingIO
-/// writes `mesh.frames` in the format of `read_frame_field()`
-CGAL_HM_INLINE void write_frame_field(const std::string& filename, const Tetrahedral_mesh& mesh);
-} // namespace IO
-
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 

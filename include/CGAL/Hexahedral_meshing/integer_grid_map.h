@@ -270,15 +270,6 @@ struct Map_check
 CGAL_HM_INLINE Map_check check_integer_grid_map(const Tetrahedral_mesh& mesh, const Singularity_graph& graph,
                                                 const Integer_grid_map& map);
 
-namespace IO {
-/// \ingroup PkgHexahedralMeshingIO
-/// writes the parametrized tet mesh for viewing: an exploded VTK mesh (four points per
-/// cell) with point data `uvw` (the corner parameters) and cell data `orientation`
-/// (+1, 0, -1 in parameter space) and `cut_facets`
-CGAL_HM_INLINE void write_integer_grid_map(const std::string& filename, const Tetrahedral_mesh& mesh,
-                                           const Integer_grid_map& map);
-} // namespace IO
-
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 

@@ -210,17 +210,6 @@ struct Graph_edge_cache
 CGAL_HM_INLINE Singularity_graph update_singularity_graph(const Tetrahedral_mesh& mesh, Graph_edge_cache& cache);
 } // namespace internal
 
-namespace IO {
-/// \ingroup PkgHexahedralMeshingIO
-/// writes one or more singularity graphs of `mesh` as VTK: one VTK_LINE cell per singular
-/// edge and one VTK_VERTEX cell per singular boundary vertex, with cell data `class` (the
-/// class of the type, `Octahedral_group::Class`), `surface`, `admissible`, `compound`,
-/// `fold`, `valence`, `zigzag`, `defect_quarter_turns` (vertex cells) and `stage` (the
-/// second member of each pair, e.g. 0 before correction, 1 after).
-CGAL_HM_INLINE void write_singularity_graph(const std::string& filename, const Tetrahedral_mesh& mesh,
-                                            const std::vector<std::pair<const Singularity_graph*, int> >& graphs);
-} // namespace IO
-
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 

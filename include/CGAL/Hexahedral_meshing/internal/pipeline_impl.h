@@ -10,6 +10,7 @@
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
+#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
 #include <CGAL/Hexahedral_meshing/analytic_shapes.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
