@@ -8,6 +8,8 @@
 // belongs to that run alone.  Stages that do not exist yet end the run; the table shows
 // what did run.  Speed targets live here, never in the tests.
 
+#include "hexmesh_input.h"
+
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 
 #include <sys/resource.h>
@@ -63,7 +65,18 @@ Run run_one(const std::string& input, const std::string& model, double size, boo
     o.tetrahedralization.repair_surface = repair;
     o.stop_after = stop;
     o.correction.resmoothing_method = resmoothing;
-    const std::string msg = HM::run_pipeline(input, o).report.to_json();
+    std::string msg;
+    try
+    {
+      msg = HM::run_pipeline(HM::read_hexmesh_input(input, o.tetrahedralization.feature_angle), o).report.to_json();
+    }
+    catch(const HM::Error& e)
+    {
+      HM::Report rep;
+      rep.input = input;
+      rep.errors.push_back(e.what());
+      msg = rep.to_json();
+    }
     std::size_t off = 0;
     while(off < msg.size())
     {

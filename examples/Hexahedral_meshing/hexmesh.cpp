@@ -7,12 +7,13 @@
 // Exit codes: 0 success, 2 bad input or options (message on stderr, no file written),
 // 3 no valid hex mesh (the report is still written, with the reason).
 
+#include "hexmesh_input.h"
+
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
 #include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
 #include <CGAL/Hexahedral_meshing/IO/integer_grid_map_io.h>
-#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
 #include <CGAL/Hexahedral_meshing/internal/io_utils.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <string>
 #include <sys/stat.h>
 
@@ -116,7 +118,7 @@ std::string default_prefix(const std::string& input)
 
 int main(int argc, char** argv)
 {
-  std::string input, prefix;
+  std::string input, prefix, frames_file;
   HM::Pipeline_options options;
   bool quiet = false;
   try
@@ -138,7 +140,7 @@ int main(int argc, char** argv)
       else if(a == "--frames")
       {
         if(!next) throw Bad_argument{a + " needs a value"};
-        options.frame_field_file = next; ++i;
+        frames_file = next; ++i;
       }
       else if(a == "--quiet") quiet = true;
       else if(a == "--threads")
@@ -208,7 +210,24 @@ int main(int argc, char** argv)
       std::fflush(stdout);
     };
 
-  HM::Pipeline_result r = HM::run_pipeline(input, options);
+  // the input read here, the pipeline run on the data
+  HM::Pipeline_result r;
+  try
+  {
+    HM::Hexmesh_input in = HM::read_hexmesh_input(input, options.tetrahedralization.feature_angle, options.memory_limit_mb);
+    if(!frames_file.empty()) HM::read_hexmesh_frames(in, frames_file, options);
+    r = HM::run_pipeline(in, options);
+  }
+  catch(const HM::Error& e)
+  {
+    std::cerr << "hexmesh: " << e.what() << "\n";
+    return 2;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "hexmesh: " << input << ": out of memory while reading it (the input is too large for this machine)\n";
+    return 2;
+  }
   if(HM::is_input_error(r.code))
   {
     // bad input: a clear message, and nothing written

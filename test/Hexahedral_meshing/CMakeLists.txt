@@ -1,6 +1,8 @@
 # Tests of the package (built from the top-level CMakeLists.txt with BUILD_TESTING=ON).
 # Few, fat executables: each CGAL translation unit costs 20-45 s to compile.
 set(HM_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR})
+# the analytic shapes and the input reading of hexmesh are the tests' fixtures too
+include_directories(${PROJECT_SOURCE_DIR}/examples/Hexahedral_meshing)
 
 add_executable(test_foundation test_foundation.cpp)
 target_link_libraries(test_foundation PRIVATE CGAL_Hexahedral_meshing)

@@ -115,6 +115,31 @@ def main():
             rep2 = json.load(f)
         check(rep2["tets"] == rep["tets"] and rep2["tet_vertices"] == rep["tet_vertices"], "same tet mesh read back")
         check(rep2["details"]["tet_feature_corners"] == 8, "cube corners found again on the tet boundary")
+        # a frame field given with the tet mesh: the cube's own axes are a field aligned with
+        # every face, so the map is the identity scaled and the hexes a grid; frames with a
+        # surface input, or one frame short, are refused before anything is written
+        frames = os.path.join(work, "cube.frames")
+        with open(frames, "w") as f:
+            f.write("1 0 0 0 1 0 0 0 1\n" * rep["tets"])
+        r3 = run(hexmesh, [prefix + ".tets.mesh", "--frames", frames, "-o", prefix + "_frames", "--hex-size", "0.1",
+                           "--quiet"], work)
+        check(r3.returncode == 0, "--frames: exit %d: %s" % (r3.returncode, r3.stderr))
+        with open(prefix + "_frames.report.json") as f:
+            rep3 = json.load(f)
+        check(rep3["valid"] and rep3["warnings"] == ["frame field read from " + frames],
+              "--frames: valid hexes, the frames named (%s)" % rep3["warnings"])
+        sb3 = rep3["singularities_before"]
+        check(sb3["compound"] == 0 and sb3["zigzag_inner"] + sb3["zigzag_surface"] == 0 and sb3["fold"] == 0,
+              "--frames: the identity field needs no correction")
+        # the unit cube at a hex edge of 0.1 x its diagonal: 1 / 0.173 = 5.8, six hexes a side
+        check(rep3["hexes"] == 6 ** 3, "--frames: a 6 x 6 x 6 grid (%s hexes)" % rep3["hexes"])
+        for args in (["shape:cube", "--frames", frames], [prefix + ".tets.mesh", "--frames", frames + ".short"]):
+            with open(frames + ".short", "w") as f:
+                f.write("1 0 0 0 1 0 0 0 1\n" * (rep["tets"] - 1))
+            before = set(os.listdir(work))
+            r4 = run(hexmesh, args + ["-o", os.path.join(work, "refused")], work)
+            check(r4.returncode == 2 and "frame" in r4.stderr, "%s: exit %d: %s" % (args, r4.returncode, r4.stderr))
+            check(set(os.listdir(work)) == before, "%s: nothing written" % args)
 
         # --- --stop-after correction: before and after in the graph file, counts in the report
         for model in ("shape:cube", "shape:cylinder", os.path.join(data_dir, "sphere.off"), os.path.join(data_dir, "fandisk.off")):

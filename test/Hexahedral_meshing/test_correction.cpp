@@ -12,7 +12,7 @@
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "analytic_shapes.h"
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 
 #include <Eigen/Geometry>

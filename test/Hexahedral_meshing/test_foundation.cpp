@@ -11,7 +11,7 @@
 #include <CGAL/Hexahedral_meshing/Hex_mesh.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "analytic_shapes.h"
 #include <CGAL/Hexahedral_meshing/parameters.h>
 #include <CGAL/Hexahedral_meshing/Report.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>

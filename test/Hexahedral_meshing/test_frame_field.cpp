@@ -11,7 +11,7 @@
 #include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "analytic_shapes.h"
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/internal/spherical_harmonics.h>
 

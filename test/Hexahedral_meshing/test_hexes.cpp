@@ -4,7 +4,7 @@
 // depend on the cell order.
 #include <CGAL/hexahedral_meshing.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "hexmesh_input.h"
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Hexahedral_meshing/hex_extraction.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
@@ -19,13 +19,19 @@
 
 namespace HM = CGAL::Hexahedral_meshing;
 
+// the pipeline on a file or shape:NAME, read as hexmesh reads it
+static HM::Pipeline_result run_file(const std::string& input, const HM::Pipeline_options& o)
+{
+  return HM::run_pipeline(HM::read_hexmesh_input(input, o.tetrahedralization.feature_angle), o);
+}
+
 static HM::Pipeline_result mapped(const std::string& input, double tet_size, double hex_size)
 {
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = tet_size;
   o.hex_size = hex_size;
   o.stop_after = HM::STAGE_MAP;
-  HM::Pipeline_result r = HM::run_pipeline(input, o);
+  HM::Pipeline_result r = run_file(input, o);
   HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
   return r;
 }
@@ -131,7 +137,7 @@ static void test_cylinder()
 {
   HM::Pipeline_options o;
   o.hex_size = 0.05;
-  const HM::Pipeline_result r = HM::run_pipeline("shape:cylinder", o);
+  const HM::Pipeline_result r = run_file("shape:cylinder", o);
   HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
   HM_CHECK(r.report.valid);
   const HM::Hex_mesh_check chk = HM::check_hex_mesh(r.hexes);
@@ -174,7 +180,7 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = tet_size;
   o.hex_size = hex_size;
-  const HM::Pipeline_result r = HM::run_pipeline(input, o);
+  const HM::Pipeline_result r = run_file(input, o);
   hm_test::report(r.code == HM::SUCCESS, "valid hex mesh", __FILE__, __LINE__,
                   input + ": " + (r.report.errors.empty() ? std::string() : r.report.errors.front()));
   if(r.code != HM::SUCCESS) return;
@@ -205,7 +211,7 @@ static void test_thin_plate()
   }
   HM::Pipeline_options o;
   o.map.hex_sizes_from_shape = true;
-  const HM::Pipeline_result r = HM::run_pipeline(path, o);
+  const HM::Pipeline_result r = run_file(path, o);
   HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
   HM_CHECK(r.report.valid);
   HM_CHECK(HM::check_hex_mesh(r.hexes).valid);
@@ -236,7 +242,7 @@ static void test_one_call()
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = 0.1;
   o.hex_size = 0.1;
-  const HM::Pipeline_result reference = HM::run_pipeline("shape:cube", o);
+  const HM::Pipeline_result reference = run_file("shape:cube", o);
   HM_CHECK(reference.report.valid);
   // a Surface_mesh
   CGAL::Surface_mesh<HM::Point_3> sm;
@@ -274,7 +280,7 @@ static void test_one_call()
   // a tet mesh as raw arrays: the same hexes as from the surface it came from
   HM::Pipeline_options tets_only = o;
   tets_only.stop_after = HM::STAGE_TETS;
-  const HM::Pipeline_result t = HM::run_pipeline("shape:cube", tets_only);
+  const HM::Pipeline_result t = run_file("shape:cube", tets_only);
   HM::Tetrahedral_mesh raw;
   raw.points = t.tets.points;
   raw.cells = t.tets.cells;

@@ -2,7 +2,7 @@
 // boundary and singularity constraints after sanitisation on every model, the cut of genus-1
 // shapes, tree alignment keeping edge classes, determinism.
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "analytic_shapes.h"
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>

@@ -6,7 +6,7 @@
 
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/feature_curves.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
+#include "analytic_shapes.h"
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>

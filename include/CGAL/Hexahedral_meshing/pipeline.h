@@ -64,8 +64,10 @@ struct Pipeline_options
 {
   Tetrahedralization_options tetrahedralization;
   Frame_field_options frame_field;
-  /// a frame field to use instead of computing one (`IO::read_frame_field()` format)
-  std::string frame_field_file;
+  /// use the frames the tetrahedral mesh given to `run_pipeline()` carries
+  /// (`Tetrahedral_mesh::frames`, one rotation per cell, e.g. from `IO::read_frame_field()`)
+  /// instead of computing a field; an error for a surface input
+  bool use_input_frames = false;
   Correction_options correction;
   /// target hex edge length, relative to the bounding-box diagonal
   double hex_size = 0.05;
@@ -81,6 +83,9 @@ struct Pipeline_options
   double memory_limit_mb = 0;
   /// worker threads for the parallel loops (1 = sequential; results do not depend on it)
   int threads = 1;
+  /// the input's name in messages and in the report (`Report::input`); empty: the
+  /// surface's `Triangle_soup::name`, else "surface" or "tetrahedral mesh"
+  std::string input_name;
   /// called after every stage with its name, its wall-clock seconds and a one-line summary
   std::function<void(const std::string& stage, double seconds, const std::string& summary)> progress;
 };
@@ -108,21 +113,18 @@ struct Pipeline_result
 };
 
 /// \ingroup PkgHexahedralMeshingRef
-/// runs the pipeline on a file: a surface (.off, .obj, .stl, .ply) is tetrahedralized, a tet
-/// mesh (.mesh, .vtk) is read and prepared; `shape:NAME` meshes the analytic shape NAME
-/// (`make_analytic_shape()`).  Never throws for bad input or a failing stage:
-/// `code` and `report.errors` tell (input problems have `is_input_error(code)`).
-CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input_file, const Pipeline_options& options);
-
-/// \ingroup PkgHexahedralMeshingRef
-/// the same on a closed triangle surface given as data (see `Triangle_soup`); the report's
-/// `input` is "surface"
+/// runs the pipeline on a closed triangle surface (see `Triangle_soup`): it is checked (and
+/// repaired if `tetrahedralization.repair_surface` says so), tetrahedralized, and every
+/// stage up to `stop_after` runs on the result.  Never throws for bad input or a failing
+/// stage: `code` and `report.errors` tell (input problems have `is_input_error(code)`).
+/// Reading files is the caller's: see `IO::read_surface()` and `IO::read_tetrahedral_mesh()`
+/// (the command line `hexmesh` reads its input so).
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Triangle_soup& surface, const Pipeline_options& options);
 
 /// \ingroup PkgHexahedralMeshingRef
 /// the same on a tetrahedral mesh given as data: raw arrays (`points` and `cells` only) are
 /// prepared with `prepare_tetrahedral_mesh()` first, which refuses degenerate cells and
-/// reorients inverted ones with a warning; the report's `input` is "tetrahedral mesh"
+/// reorients inverted ones with a warning
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Tetrahedral_mesh& tets, const Pipeline_options& options);
 
 } // namespace Hexahedral_meshing

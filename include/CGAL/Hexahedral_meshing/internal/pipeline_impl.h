@@ -8,10 +8,6 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_PIPELINE_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/pipeline.h>
-#include <CGAL/Hexahedral_meshing/IO/surface_io.h>
-#include <CGAL/Hexahedral_meshing/IO/tet_io.h>
-#include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
-#include <CGAL/Hexahedral_meshing/analytic_shapes.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
 
@@ -21,7 +17,6 @@
 
 #include <cmath>
 #include <new>
-#include <sys/stat.h>
 #include <sstream>
 
 namespace CGAL {
@@ -166,8 +161,7 @@ struct Pipeline_run
   double memory_limit = 0;
   CGAL::Real_timer timer;
 
-  // the input when it is data rather than the file `input` names (then `input` is only
-  // the name messages use)
+  // the input: a surface or a tet mesh (`input` is its name in messages)
   const Triangle_soup* surface_input = nullptr;
   const Tetrahedral_mesh* tets_input = nullptr;
 
@@ -186,29 +180,14 @@ struct Pipeline_run
   }
 
   // the tet mesh: a surface meshed (checked against the memory limit first) or a tet mesh
-  // read or given
+  // given
   void tets()
   {
   timer.start();
   if(surface_input)
     tets_from_surface(*surface_input);
-  else if(tets_input)
-    tets_from_mesh(*tets_input);
-  else if(input.compare(0, 6, "shape:") == 0)
-    tets_from_surface(make_analytic_shape(input.substr(6)));
-  else if(IO::is_surface_file(input))
-    tets_from_surface(IO::read_surface(input));
-  else if(IO::is_volume_mesh_file(input))
-  {
-    // the reader holds the text and the parsed mesh: about three times the file's size
-    struct stat st;
-    if(::stat(input.c_str(), &st) == 0)
-      internal::check_memory(input + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
-                             3. * double(st.st_size), memory_limit, "use a coarser tet mesh");
-    tets_from_mesh(IO::read_tetrahedral_mesh(input, o.tetrahedralization.feature_angle, &rep.warnings));
-  }
   else
-    throw Error(UNKNOWN_FORMAT, input + ": unknown extension (expected a surface .off .obj .stl .ply, or a tet mesh .mesh .vtk)");
+    tets_from_mesh(*tets_input);
   finish_tets();
   }
 
@@ -238,7 +217,7 @@ struct Pipeline_run
     rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
   }
 
-  // a tet mesh read or given: raw arrays are prepared (adjacency, checks, features)
+  // a tet mesh given: raw arrays are prepared (adjacency, checks, features)
   void tets_from_mesh(const Tetrahedral_mesh& tets)
   {
     r.tets = tets;
@@ -274,12 +253,21 @@ struct Pipeline_run
                  internal::fixed(dihedral.first, 1) + "-" + internal::fixed(dihedral.second, 1) + " deg");
   }
 
-  // the frame field: computed (boundary cells across a crease split first) or read
+  // the frame field: computed (boundary cells across a crease split first) or given
   void field()
   {
   timer.reset();
   Frame_field_info field;
-  if(o.frame_field_file.empty())
+  if(o.use_input_frames)
+  {
+    if(!tets_input)
+      throw Error(INVALID_ARGUMENT, input + ": a frame field can only be given with a tetrahedral mesh input");
+    if(r.tets.frames.size() != r.tets.cells.size())
+      throw Error(INVALID_ARGUMENT, input + ": " + std::to_string(r.tets.frames.size()) + " frames given for " +
+                                      std::to_string(r.tets.cells.size()) + " cells");
+    evaluate_frame_field(r.tets, field);
+  }
+  else
   {
     // boundary cells across a crease are split, so that every frame can align with its
     // cell's boundary facet exactly
@@ -287,15 +275,8 @@ struct Pipeline_run
     rep.details.emplace_back("boundary_refinement_splits", double(splits));
     rep.tets = long(r.tets.number_of_cells());
     rep.tet_vertices = long(r.tets.number_of_vertices());
-  }
-  if(!o.frame_field_file.empty())
-  {
-    IO::read_frame_field(o.frame_field_file, r.tets);
-    evaluate_frame_field(r.tets, field);
-    rep.warnings.push_back("frame field read from " + o.frame_field_file);
-  }
-  else
     compute_frame_field(r.tets, o.frame_field, &field);
+  }
   const double t_field = timer.time();
   rep.details.emplace_back("field_energy_linear", field.energy_linear);
   rep.details.emplace_back("field_energy", field.energy);
@@ -507,10 +488,10 @@ struct Pipeline_run
 
 namespace internal {
 
-// every stage the options ask for, on the file `input` names or on the data given (then
-// `input` is only its name in messages); errors into the report
+// every stage the options ask for, on the surface or the tet mesh given (`input` is its
+// name in messages); errors into the report
 inline void run_stages(const std::string& input, const Pipeline_options& o, Pipeline_result& r,
-                       const Triangle_soup* surface = nullptr, const Tetrahedral_mesh* tets = nullptr)
+                       const Triangle_soup* surface, const Tetrahedral_mesh* tets)
 {
   Pipeline_run run(input, o, r);
   run.surface_input = surface;
@@ -567,24 +548,18 @@ inline void run_stages(const std::string& input, const Pipeline_options& o, Pipe
 
 } // namespace internal
 
-CGAL_HM_INLINE Pipeline_result run_pipeline(const std::string& input, const Pipeline_options& o)
-{
-  Pipeline_result r;
-  internal::run_stages(input, o, r);
-  return r;
-}
-
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Triangle_soup& surface, const Pipeline_options& o)
 {
   Pipeline_result r;
-  internal::run_stages("surface", o, r, &surface);
+  const std::string name = !o.input_name.empty() ? o.input_name : !surface.name.empty() ? surface.name : "surface";
+  internal::run_stages(name, o, r, &surface, nullptr);
   return r;
 }
 
 CGAL_HM_INLINE Pipeline_result run_pipeline(const Tetrahedral_mesh& tets, const Pipeline_options& o)
 {
   Pipeline_result r;
-  internal::run_stages("tetrahedral mesh", o, r, nullptr, &tets);
+  internal::run_stages(o.input_name.empty() ? "tetrahedral mesh" : o.input_name, o, r, nullptr, &tets);
   return r;
 }
 

@@ -2,12 +2,12 @@
 // This file is part of the Hexahedral_meshing package for CGAL.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Closed test surfaces generated in code: cube, box with a square hole (genus 1),
-// cylinder, torus.  They are meshed like any input (Polyhedral_mesh_domain_with_features_3),
-// so the one Mesh_3 instantiation serves them too.
+// Closed surfaces generated in code: cube, box with a square hole (genus 1), cylinder,
+// torus: the `shape:NAME` inputs of hexmesh, and fixtures of the tests and the benchmark.
+// Not part of the library: they are meshed like any input surface.
 
-#ifndef CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H
-#define CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H
+#ifndef HEXAHEDRAL_MESHING_EXAMPLES_ANALYTIC_SHAPES_H
+#define HEXAHEDRAL_MESHING_EXAMPLES_ANALYTIC_SHAPES_H
 
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
@@ -76,8 +76,7 @@ inline Triangle_soup voxel_surface(const std::vector<std::array<int, 3> >& voxel
 
 } // namespace internal
 
-/// \ingroup PkgHexahedralMeshingRef
-/// the surface of the cube [0, side]^3, each face split into n x n squares
+// the surface of the cube [0, side]^3, each face split into n x n squares
 inline Triangle_soup make_cube_surface(double side = 1., int n = 1)
 {
   std::vector<std::array<int, 3> > vox;
@@ -87,9 +86,8 @@ inline Triangle_soup make_cube_surface(double side = 1., int n = 1)
   return internal::voxel_surface(vox, side / n, "cube");
 }
 
-/// \ingroup PkgHexahedralMeshingRef
-/// the surface of the box [0, 3a] x [0, 3a] x [0, a] with the square hole
-/// [a, 2a] x [a, 2a] through it along z: a genus-1 solid with 16 corners and 24 sharp edges
+// the surface of the box [0, 3a] x [0, 3a] x [0, a] with the square hole
+// [a, 2a] x [a, 2a] through it along z: a genus-1 solid with 16 corners and 24 sharp edges
 inline Triangle_soup make_box_with_hole_surface(double a = 1.)
 {
   std::vector<std::array<int, 3> > vox;
@@ -99,9 +97,8 @@ inline Triangle_soup make_box_with_hole_surface(double a = 1.)
   return internal::voxel_surface(vox, a, "box-with-hole");
 }
 
-/// \ingroup PkgHexahedralMeshingRef
-/// the surface of the cylinder of radius r and height h along z, based at z = 0: n
-/// segments around, the caps as fans
+// the surface of the cylinder of radius r and height h along z, based at z = 0: n
+// segments around, the caps as fans
 inline Triangle_soup make_cylinder_surface(double r = 0.5, double h = 1., int n = 48)
 {
   Triangle_soup s;
@@ -127,9 +124,8 @@ inline Triangle_soup make_cylinder_surface(double r = 0.5, double h = 1., int n 
   return s;
 }
 
-/// \ingroup PkgHexahedralMeshingRef
-/// the surface of the torus with radii R (centre line, in the xy plane) and r (tube),
-/// nu x nv vertices
+// the surface of the torus with radii R (centre line, in the xy plane) and r (tube),
+// nu x nv vertices
 inline Triangle_soup make_torus_surface(double R = 1., double r = 0.4, int nu = 64, int nv = 32)
 {
   Triangle_soup s;
@@ -150,9 +146,8 @@ inline Triangle_soup make_torus_surface(double R = 1., double r = 0.4, int nu = 
   return s;
 }
 
-/// \ingroup PkgHexahedralMeshingRef
-/// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus"), at its
-/// default size; throws `Error(UNKNOWN_FORMAT)` for another name
+// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus"), at its
+// default size; throws `Error(UNKNOWN_FORMAT)` for another name
 inline Triangle_soup make_analytic_shape(const std::string& name)
 {
   if(name == "cube") return make_cube_surface();
@@ -165,4 +160,4 @@ inline Triangle_soup make_analytic_shape(const std::string& name)
 } // namespace Hexahedral_meshing
 } // namespace CGAL
 
-#endif // CGAL_HEXAHEDRAL_MESHING_ANALYTIC_SHAPES_H
+#endif // HEXAHEDRAL_MESHING_EXAMPLES_ANALYTIC_SHAPES_H
