@@ -420,7 +420,7 @@ static void test_drop_tangent_lines()
       }
   HM_CHECK(tangent_end);
   HM::Map_options mo;
-  mo.hex_size = 1.;
+  mo.hex_edge_length = 1.;
   HM::Map_info map_before, map_after;
   HM::compute_integer_grid_map(m, before, mo, &map_before);
   const std::size_t drops = HM::drop_tangent_lines(m);

@@ -294,7 +294,7 @@ static void test_synthetic_fields()
       valence = e.valence;
     }
     HM::Map_options o;
-    o.hex_size = 0.05;
+    o.hex_edge_length = 0.05;
     o.boundary_constraints = false;
     HM::Map_info info;
     const HM::Integer_grid_map map = HM::compute_integer_grid_map(m, g, o, &info);
@@ -483,7 +483,7 @@ static void test_lifted_lines_and_guards()
   for(int lift = 0; lift < 2; ++lift)
   {
     Prepared p = prepare(fandisk, 0.025, lift ? HM::Correction_options() : no_lift);
-    mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+    mo.hex_edge_length = 0.05 * p.mesh.bbox_diagonal();
     mo.separation_guards = true;
     HM::Map_info guarded, plain;
     const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &guarded);
@@ -532,7 +532,7 @@ static void test_feature_angle()
   {
     Prepared p = prepare(fandisk, 0.03, HM::Correction_options(), angle[k]);
     HM::Map_options mo;
-    mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+    mo.hex_edge_length = 0.05 * p.mesh.bbox_diagonal();
     mo.repair_when_pinned = true; // as measured, with the repairs
     HM::Map_info mi;
     const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, mo, &mi);
@@ -570,7 +570,7 @@ static void test_separation()
   const double tet = HM::Tetrahedralization_options().tet_size, hex = HM::Pipeline_options().hex_size;
   Prepared p = prepare(sphere, tet, HM::Correction_options(), HM::Tetrahedralization_options().feature_angle, false);
   HM::Map_options mo;
-  mo.hex_size = hex * p.mesh.bbox_diagonal();
+  mo.hex_edge_length = hex * p.mesh.bbox_diagonal();
   mo.untangling_iterations = 0;
   HM::Map_info plain;
   HM::compute_integer_grid_map(p.mesh, p.graph, mo, &plain);
@@ -615,7 +615,7 @@ static void test_local_stiffening()
 {
   Prepared p = prepare(HM::IO::read_surface(data_dir + "/sphere.off"), 0.04);
   HM::Map_options mo;
-  mo.hex_size = 0.05 * p.mesh.bbox_diagonal();
+  mo.hex_edge_length = 0.05 * p.mesh.bbox_diagonal();
   mo.integer_search_passes = 0;
   mo.untangling_iterations = 0;
   mo.stiffening_rounds = 0;

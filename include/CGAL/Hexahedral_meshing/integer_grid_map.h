@@ -28,9 +28,9 @@ namespace Hexahedral_meshing {
 /// Options of `compute_integer_grid_map()`.
 struct Map_options
 {
-  /// target hex edge length h in object space (absolute); 0 means 0.05 times the
-  /// bounding-box diagonal
-  double hex_size = 0;
+  /// target hex edge length h in object space (absolute, unlike the relative `hex_size`
+  /// of the pipeline and the command line); 0 means 0.05 times the bounding-box diagonal
+  double hex_edge_length = 0;
   /// round the integer variables (false: the continuous minimiser, for diagnostics)
   bool round = true;
   /// constrain boundary facets to integer planes (false leaves the boundary free, e.g. to
@@ -74,12 +74,12 @@ struct Map_options
   /// `run_pipeline()` applies `split_boundary_spanning_edges()` before those
   bool split_boundary_spanning = true;
   /// the target hex edge length per cell (absolute, in the order of
-  /// `Tetrahedral_mesh::cells`); empty: `hex_size` everywhere.  The map's gradient targets
+  /// `Tetrahedral_mesh::cells`); empty: `hex_edge_length` everywhere.  The map's gradient targets
   /// are the frames over these lengths, so a thin part gets its own, smaller hexes
   std::vector<double> cell_hex_sizes;
   /// `run_pipeline()` fills `cell_hex_sizes` from the shape: at most half the local
   /// thickness of the solid (at least two hexes across a thin part, and no finer than a
-  /// quarter of `hex_size`), growing with the distance from the surface.  Off by default:
+  /// quarter of `hex_edge_length`), growing with the distance from the surface.  Off by default:
   /// the thickness rays near concave creases ask for small hexes where the part is not
   /// thin, which made fandisk's map fold more (see the manual's "Sizes from the shape")
   bool hex_sizes_from_shape = false;
@@ -208,7 +208,7 @@ Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh& mesh, const Si
   using parameters::choose_parameter;
   using parameters::get_parameter;
   Map_options o;
-  o.hex_size = choose_parameter(get_parameter(np, internal_np::hex_edge_length), o.hex_size);
+  o.hex_edge_length = choose_parameter(get_parameter(np, internal_np::hex_edge_length), o.hex_edge_length);
   o.stiffening_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                          o.stiffening_rounds);
   return compute_integer_grid_map(mesh, graph, o, info);

@@ -71,7 +71,7 @@ struct Pipeline_options
   Correction_options correction;
   /// target hex edge length, relative to the bounding-box diagonal
   double hex_size = 0.05;
-  /// options of the integer-grid map (its `hex_size` is set from the one above)
+  /// options of the integer-grid map (its `hex_edge_length` is set from `hex_size`)
   Map_options map;
   /// snapping and smoothing of the extracted hexes
   Post_processing_options post_processing;

@@ -145,7 +145,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   if(m.frames.size() != std::size_t(nc) || m.matchings.size() != std::size_t(nc) ||
      m.normal_axes.size() != std::size_t(nc))
     throw Error(MAP_FAILED, "integer-grid map: the mesh has no frames or matchings (run the field stage first)");
-  const double h = options.hex_size > 0 ? options.hex_size : 0.05 * m.bbox_diagonal();
+  const double h = options.hex_edge_length > 0 ? options.hex_edge_length : 0.05 * m.bbox_diagonal();
   if(!(h > 0) || !std::isfinite(h)) throw Error(INVALID_ARGUMENT, "integer-grid map: the hex size must be positive");
   if(!options.cell_hex_sizes.empty())
   {

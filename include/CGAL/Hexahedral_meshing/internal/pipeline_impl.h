@@ -375,9 +375,9 @@ struct Pipeline_run
   // from the surface as the tet sizes are
   void set_hex_sizes_from_shape(Map_options& mo)
   {
-    const internal::Thickness_sizing sizing(r.surface, mo.hex_size, 0.25 * mo.hex_size, 0.5, 0.5, false);
+    const internal::Thickness_sizing sizing(r.surface, mo.hex_edge_length, 0.25 * mo.hex_edge_length, 0.5, 0.5, false);
     mo.cell_hex_sizes.resize(r.tets.number_of_cells());
-    double smallest = mo.hex_size;
+    double smallest = mo.hex_edge_length;
     long smaller = 0;
     for(std::size_t c = 0; c < r.tets.cells.size(); ++c)
     {
@@ -385,7 +385,7 @@ struct Pipeline_run
       const Point_3 p = CGAL::centroid(r.tets.points[t[0]], r.tets.points[t[1]], r.tets.points[t[2]], r.tets.points[t[3]]);
       mo.cell_hex_sizes[c] = sizing(p);
       smallest = (std::min)(smallest, mo.cell_hex_sizes[c]);
-      smaller += mo.cell_hex_sizes[c] < mo.hex_size;
+      smaller += mo.cell_hex_sizes[c] < mo.hex_edge_length;
     }
     rep.details.emplace_back("map_hex_size_smallest", smallest / r.tets.bbox_diagonal());
     rep.details.emplace_back("map_cells_with_smaller_hexes", double(smaller));
@@ -397,7 +397,7 @@ struct Pipeline_run
   timer.reset();
   {
     Map_options mo = o.map;
-    mo.hex_size = o.hex_size * r.tets.bbox_diagonal();
+    mo.hex_edge_length = o.hex_size * r.tets.bbox_diagonal();
     if(mo.split_boundary_spanning)
       rep.details.emplace_back("map_boundary_spanning_splits",
                                double(split_boundary_spanning_edges(r.tets, r.singularities_after)));
@@ -417,7 +417,7 @@ struct Pipeline_run
     const Map_info& mi = r.map_info;
     rep.map = Map_counts{mi.integer_variables, mi.flipped_cells, mi.cut_facets, mi.patches,
                          mi.free_variables, mi.rounding_steps, mi.seconds};
-    internal::report_map(rep, mi, mo.hex_size);
+    internal::report_map(rep, mi, mo.hex_edge_length);
     if(mi.flipped_cells > 0)
       throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, mo.repair_when_pinned));
     finish_stage(STAGE_MAP, timer.time(),
