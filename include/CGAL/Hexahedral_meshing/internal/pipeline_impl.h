@@ -8,6 +8,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_PIPELINE_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/pipeline.h>
+#include <CGAL/Hexahedral_meshing/internal/report_figures.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
 
@@ -44,45 +45,8 @@ inline void check_memory(const std::string& what, double bytes, double limit_byt
 // the map's figures in the report's details
 inline void report_map(Report& rep, const Map_info& mi, double hex_size)
 {
-  const std::pair<const char*, double> figures[] = {
-    {"map_hex_size", hex_size},
-    {"map_vertex_copies", double(mi.vertex_copies)},
-    {"map_constraints", double(mi.constraints)},
-    {"map_redundant_constraints", double(mi.redundant_constraints)},
-    {"map_relaxed_integer_constraints", double(mi.relaxed_integer_constraints)},
-    {"map_degenerate_cells", double(mi.degenerate_cells)},
-    {"map_flipped_cells_continuous", double(mi.flipped_cells_continuous)},
-    {"map_degenerate_cells_continuous", double(mi.degenerate_cells_continuous)},
-    {"map_flipped_cells_untangled", double(mi.flipped_cells_untangled)},
-    {"map_degenerate_cells_untangled", double(mi.degenerate_cells_untangled)},
-    {"map_continuous_min_det", mi.continuous_min_det},
-    {"map_untangled_min_det", mi.untangled_min_det},
-    {"map_continuous_untangling_iterations", double(mi.continuous_untangling_iterations)},
-    {"map_continuous_untangling_seconds", mi.seconds_continuous_untangling},
-    {"map_pinned_cells", double(mi.pinned_cells)},
-    {"map_pinning_lines", double(mi.pinning_lines)},
-    {"map_tied_lines", double(mi.tied_lines)},
-    {"map_separation_guards", double(mi.separation_guards)},
-    {"map_guarded_roundings", double(mi.guarded_roundings)},
-    {"map_collapsed_cells_plain", double(mi.collapsed_cells_plain)},
-    {"map_collapsed_cells_guarded", double(mi.collapsed_cells_guarded)},
-    {"map_stiffening_rounds", double(mi.stiffening_rounds)},
-    {"map_local_stiffening_rounds", double(mi.local_stiffening_rounds)},
-    {"map_integer_search_moves", double(mi.integer_search_moves)},
-    {"map_untangling_iterations", double(mi.untangling_iterations)},
-    {"map_untangled_cells", double(mi.untangled_cells)},
-    {"map_untangling_seconds", mi.seconds_untangling},
-    {"map_energy_continuous", mi.energy_continuous},
-    {"map_energy", mi.energy},
-    {"map_parameter_volume", mi.parameter_volume},
-    {"map_factor_seconds", mi.seconds_factor},
-    {"map_assembly_seconds", mi.seconds_assembly},
-    {"map_system_nonzeros", double(mi.system_nonzeros)},
-    {"map_elimination_seconds", mi.seconds_elimination},
-    {"map_rounding_seconds", mi.seconds_rounding},
-    {"map_stiffening_seconds", mi.seconds_stiffening},
-    {"map_integer_search_seconds", mi.seconds_integer_search}};
-  for(const auto& f : figures) rep.details.emplace_back(f.first, f.second);
+  rep.details.emplace_back("map_hex_size", hex_size);
+  add_figures(rep, figures_of(mi));
 }
 
 // up to three vertex positions, "(x y z), ..."
@@ -133,12 +97,7 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
 // the feature curves' figures in the report
 inline void report_feature_curves(Report& rep, const Feature_curve_info& fc)
 {
-  rep.details.emplace_back("feature_candidate_edges", double(fc.candidate_edges));
-  rep.details.emplace_back("feature_tessellation_edges", double(fc.tessellation_edges));
-  rep.details.emplace_back("feature_curves", double(fc.curves_kept));
-  rep.details.emplace_back("feature_curves_dropped", double(fc.curves_dropped));
-  rep.details.emplace_back("feature_curve_edges", double(fc.feature_edges));
-  rep.details.emplace_back("feature_curve_seconds", fc.seconds);
+  add_figures(rep, figures_of(fc));
   if(fc.curves_dropped > 0)
     rep.warnings.push_back(std::to_string(fc.curves_dropped) + " feature curves shorter than a hex edge with a free "
                            "end were not protected (" + std::to_string(fc.tessellation_edges) + " of the " +
@@ -209,12 +168,7 @@ struct Pipeline_run
     internal::report_feature_curves(rep, info.feature_curve_info);
     rep.warnings.insert(rep.warnings.end(), info.log.begin(), info.log.end());
     r.surface = info.meshed_surface;
-    rep.details.emplace_back("surface_triangles", double(info.surface.triangles));
-    rep.details.emplace_back("surface_euler_characteristic", double(info.surface.euler_characteristic));
-    rep.details.emplace_back("mesh_3_seconds", info.seconds_mesh_3);
-    rep.details.emplace_back("tet_size_smallest", info.smallest_tet_size);
-    rep.details.emplace_back("estimated_tets_graded", info.estimated_tets);
-    rep.details.emplace_back("mesh_3_optimisation_seconds", info.seconds_optimisation);
+    internal::add_figures(rep, internal::figures_of(info));
   }
 
   // a tet mesh given: raw arrays are prepared (adjacency, checks, features)
@@ -278,15 +232,7 @@ struct Pipeline_run
     compute_frame_field(r.tets, o.frame_field, &field);
   }
   const double t_field = timer.time();
-  rep.details.emplace_back("field_energy_linear", field.energy_linear);
-  rep.details.emplace_back("field_energy", field.energy);
-  rep.details.emplace_back("field_energy_diffusion", field.energy_diffusion);
-  rep.details.emplace_back("field_misalignment_mean_deg", field.misalignment_mean_deg);
-  rep.details.emplace_back("field_misalignment_max_deg", field.misalignment_max_deg);
-  rep.details.emplace_back("field_cg_iterations", double(field.cg_iterations));
-  rep.details.emplace_back("field_linear_seconds", field.seconds_linear);
-  rep.details.emplace_back("field_smoothing_seconds", field.seconds_smoothing);
-  rep.details.emplace_back("field_smoothing_sweeps", double(field.smoothing_sweeps));
+  internal::add_figures(rep, internal::figures_of(field));
   finish_stage(STAGE_FIELD, t_field,
                "energy " + internal::fixed(field.energy, 5) + ", boundary misalignment mean " +
                  internal::fixed(field.misalignment_mean_deg, 2) + " deg, max " +
@@ -303,8 +249,7 @@ struct Pipeline_run
   const double t_sing = timer.time();
   const Singularity_counts sc = r.singularities_before.counts();
   rep.singularities_before = sc;
-  rep.details.emplace_back("matched_angle_max_deg", matching.max_matched_angle_deg);
-  rep.details.emplace_back("matched_angle_mean_deg", matching.mean_matched_angle_deg);
+  internal::add_figures(rep, internal::figures_of(matching));
   rep.details.emplace_back("boundary_defect_quarter_turns", double(r.singularities_before.total_quarter_turns));
   rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
   rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
@@ -341,19 +286,7 @@ struct Pipeline_run
   rep.singularities_after = corr.after;
   rep.tets = long(r.tets.number_of_cells());
   rep.tet_vertices = long(r.tets.number_of_vertices());
-  rep.details.emplace_back("matched_angle_max_after_correction_deg", corr.matched_angle_after_correction);
-  rep.details.emplace_back("matched_angle_max_after_resmoothing_deg", corr.matched_angle_after_resmoothing);
-  rep.details.emplace_back("correction_line_lifts", double(corr.line_lifts));
-  rep.details.emplace_back("correction_node_pushes", double(corr.node_pushes));
-  rep.details.emplace_back("correction_line_drops", double(corr.line_drops));
-  rep.details.emplace_back("correction_fix_seconds", corr.seconds_fix);
-  rep.details.emplace_back("correction_resmoothing_seconds", corr.seconds_resmoothing);
-  rep.details.emplace_back("resmoothing_energy_before", corr.energy_before_resmoothing);
-  rep.details.emplace_back("resmoothing_energy_after", corr.energy_after_resmoothing);
-  rep.details.emplace_back("resmoothing_gauss_newton_steps", double(corr.resmoothing.gauss_newton_steps));
-  rep.details.emplace_back("resmoothing_euler_steps", double(corr.resmoothing.euler_steps));
-  rep.details.emplace_back("resmoothing_orthonormality_error", corr.resmoothing.orthonormality_error);
-  rep.details.emplace_back("surface_folds_after_correction", double(corr.after.fold));
+  internal::add_figures(rep, internal::figures_of(corr));
   rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
   finish_stage(STAGE_CORRECTION, t_corr,
                std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
@@ -441,17 +374,8 @@ struct Pipeline_run
     post_timer.start();
     post_process(r.hexes, r.tets, r.surface, o.post_processing, &pi);
     rep.details.emplace_back("post_processing_seconds", post_timer.time());
-    rep.details.emplace_back("extraction_grid_points", double(ei.grid_points));
-    rep.details.emplace_back("extraction_failed_walks", double(ei.failed_walks));
-    rep.details.emplace_back("extraction_collapsed_hexes", double(ei.collapsed_hexes));
-    rep.details.emplace_back("extraction_spatial_merges", double(ei.spatial_merges));
-    rep.details.emplace_back("extraction_seconds", ei.seconds);
-    rep.details.emplace_back("snapped_to_surface", double(pi.snapped_to_surface));
-    rep.details.emplace_back("snapped_to_features", double(pi.snapped_to_features));
-    rep.details.emplace_back("snapped_to_corners", double(pi.snapped_to_corners));
-    rep.details.emplace_back("snaps_undone", double(pi.snaps_undone));
-    rep.details.emplace_back("smoothing_moves", double(pi.smoothing_moves));
-    rep.details.emplace_back("sj_min_before_post_processing", pi.sj_min_before);
+    internal::add_figures(rep, internal::figures_of(ei));
+    internal::add_figures(rep, internal::figures_of(pi));
     rep.hexes = long(r.hexes.number_of_hexes());
     rep.hex_vertices = long(r.hexes.number_of_vertices());
     if(r.hexes.hexes.empty())
