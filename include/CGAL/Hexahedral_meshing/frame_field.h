@@ -26,8 +26,8 @@ struct Frame_field_options
   /// diffusion-and-projection steps after the linear solve (0: none).  Each step diffuses
   /// the projected field (an implicit heat step, its length shrinking from 1/10 of the
   /// diagonal to two cells) and projects it back to frames.  They move the singular lines
-  /// to where the integer-grid map can follow them (torus and sphere at tet size 0.03:
-  /// 1363 and 5398 flipped map cells without them, 0 and 1 with 16).
+  /// to where the integer-grid map can follow them (the manual's "Frame Field" gives the
+  /// flipped map cells with and without them).
   int diffusion_steps = 16;
   /// sweeps of the nonlinear refinement (smoothness over rotations, constraints exact)
   int smoothing_iterations = 8;

@@ -39,7 +39,7 @@ struct Map_options
   /// stiffening rounds against flipped cells after the rounding, at most, in each of its two
   /// passes (local around the flipped cells, then global if cells are still flipped); a pass
   /// stops after two rounds in a row that do not lower the best count (it repairs a few
-  /// flipped cells, e.g. the sphere's 15 -> 0; with hundreds each round flips more than it repairs)
+  /// flipped cells; with hundreds, each round flips more than it repairs)
   int stiffening_rounds = 5;
   /// also round with separation guards, and keep that rounding if it flips fewer cells
   /// (then: makes fewer degenerate): where a cell's extent along one coordinate depends on
@@ -64,7 +64,7 @@ struct Map_options
   bool untangle_continuous = true;
   /// run the three repairs above even when singular lines pin cells flat
   /// (`Map_info::pinning_lines`), which leaves cells flipped whatever they do; by default
-  /// they are skipped then (on fandisk they took 96% of the failing map's time)
+  /// they are skipped then (they are nearly all of a failing map's time): a diagnostic
   bool repair_when_pinned = false;
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
@@ -79,9 +79,9 @@ struct Map_options
   std::vector<double> cell_hex_sizes;
   /// `run_pipeline()` fills `cell_hex_sizes` from the shape: at most half the local
   /// thickness of the solid (at least two hexes across a thin part, and no finer than a
-  /// quarter of `hex_edge_length`), growing with the distance from the surface.  Off by default:
-  /// the thickness rays near concave creases ask for small hexes where the part is not
-  /// thin, which made fandisk's map fold more (see the manual's "Sizes from the shape")
+  /// quarter of `hex_edge_length`), growing with the distance from the surface.  Off by
+  /// default: the thickness rays near concave creases ask for small hexes where the part
+  /// is not thin (see the manual's "Sizes from the shape")
   bool hex_sizes_from_shape = false;
 };
 

@@ -23,10 +23,9 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 
 /// \ingroup PkgHexahedralMeshingRef
-/// Peak resident memory of the whole pipeline per tet, measured with `/usr/bin/time -v`
-/// on fandisk (10.6k, 63k, 302k tets: 3.9, 3.4, 4.3 KB per tet, the map's Cholesky factor
-/// dominating at large sizes) and rounded up with a margin for models with more feature
-/// refinement.
+/// Peak resident memory of the whole pipeline per tet: the measured peak (the manual's
+/// "Size limits" gives it; the map's Cholesky factor dominates at large sizes) rounded up
+/// with a margin for models with more feature refinement.
 constexpr double pipeline_bytes_per_tet = 6000.;
 /// Memory the pipeline needs whatever the size (program, CGAL, small buffers).
 constexpr double pipeline_base_bytes = 64. * (1 << 20);
@@ -34,9 +33,8 @@ constexpr double pipeline_base_bytes = 64. * (1 << 20);
 /// \ingroup PkgHexahedralMeshingRef
 /// the estimated number of tets `tetrahedralize()` makes of the volume bounded by `soup`
 /// with the relative size `tet_size`: the enclosed volume divided by the volume of a
-/// regular tet of that edge, times 0.6 (measured at tet size 0.03: 0.53 on the cube,
-/// cylinder, torus and sphere, 0.55 on the box with a hole, 0.65 on fandisk, whose
-/// features are refined).  Without a measurable enclosed
+/// regular tet of that edge, times 0.6 (Mesh_3's tets are larger than regular ones; more
+/// where features are refined).  Without a measurable enclosed
 /// volume (an open soup) the bounding box's volume is used, an over-estimate.
 inline double estimate_number_of_tets(const Triangle_soup& soup, double tet_size)
 {

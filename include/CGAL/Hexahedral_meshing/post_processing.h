@@ -28,10 +28,8 @@ struct Post_processing_options
   /// sweeps of the pattern search that follows (0: none): each vertex but the corners tries
   /// six axis steps (a tenth of its mean edge length, halved when none is taken) and takes
   /// the best that raises the smallest scaled Jacobian of its hexes, or, inside, keeps it
-  /// and raises their sum.  Measured at hex size 0.05, minimum / mean scaled Jacobian before
-  /// (Laplacian moves for the minimum only) and after (sum rule and search): the torus
-  /// 0.665 / 0.840 -> 0.820 / 0.852, sphere 0.685 / 0.922 -> 0.764 / 0.934, cylinder
-  /// 0.774 / 0.956 -> 0.863 / 0.970 (0.5 s for its 1116 hexes)
+  /// and raises their sum (the manual's "Post-Processing" gives what it gains over
+  /// Laplacian moves)
   int optimization_sweeps = 60;
   /// let the pattern search move boundary vertices too, for the minimum only: face vertices
   /// within the surface, feature-curve vertices along the curves (corners stay)

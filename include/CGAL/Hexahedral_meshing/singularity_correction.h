@@ -52,9 +52,8 @@ struct Correction_options
   /// (`lift_singular_lines()`)
   bool lift_lines = true;
   /// move nodes of the line network off the surface: where two or more interior singular
-  /// edges end at a boundary vertex other than a corner (smooth, or on a feature curve: the
-  /// corpus's `handle` has nodes on the crease round its stem), the lines are swept to one interior vertex of
-  /// its ring and a single edge carries their product to the surface.  A node on the
+  /// edges end at a boundary vertex other than a corner (smooth, or on a feature curve), the
+  /// lines are swept to one interior vertex of its ring and a single edge carries their product to the surface.  A node on the
   /// surface ties every line of its network to the boundary plane there, which flattens the
   /// cells between them in the map
   bool push_nodes = true;
@@ -63,8 +62,8 @@ struct Correction_options
   bool drop_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (the paper's §5.4)
   bool resmooth = true;
-  /// Gauss-Seidel by default: the same hexes and quality (scaled Jacobians within 0.012) on
-  /// the bundled models as the paper's Gauss-Newton, 5-13 times faster (see the manual)
+  /// Gauss-Seidel by default: the same hexes and nearly the same quality as the paper's
+  /// Gauss-Newton, several times faster (the manual's "Singularity Correction" compares them)
   Resmoothing_method resmoothing_method = RESMOOTHING_GAUSS_SEIDEL;
   /// the weight w of the penalty w ||F^T F - I||^2 (per cell, times its mean facet weight)
   double orthonormality_weight = 100.;
@@ -73,15 +72,14 @@ struct Correction_options
   /// no step along its direction lowers it, or when the energy is below 1e-12 of its scale)
   int gauss_newton_iterations = 10, euler_iterations = 10;
   /// relative residual to which each Gauss-Newton step's system is solved (block-
-  /// preconditioned conjugate gradients): inexact steps; 1e-2 and 1e-3 end at the same
-  /// energy to 0.1% on the sphere at 175k tets, 1e-2 12% sooner there
+  /// preconditioned conjugate gradients): inexact steps, which end at the energy of exact
+  /// ones sooner
   double gauss_newton_tolerance = 1e-2;
   /// Gauss-Seidel sweeps of the re-smoothing on rotations (`RESMOOTHING_GAUSS_SEIDEL`)
   int resmoothing_iterations = 10;
   /// relative residual of the re-smoothing's linear solves (conjugate gradients; the
-  /// least squares warm-started at the current frames).  For the least squares, 1e-3
-  /// and 1e-6 give the same hex meshes on every model that meshes; 1e-6 cost 16 s of CG
-  /// at 206k fandisk tets, 1e-3 none (the warm start already meets it)
+  /// least squares warm-started at the current frames, which often meet this tolerance
+  /// already: then no iteration runs)
   double resmoothing_tolerance = 1e-3;
   /// weight of the boundary alignment in the re-smoothing
   double boundary_weight = 100.;

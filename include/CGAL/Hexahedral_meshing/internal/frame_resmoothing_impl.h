@@ -35,8 +35,8 @@ inline Eigen::Matrix3d polar_rotation(const Eigen::Matrix3d& M)
 {
   // Newton's iteration X <- (X + X^-T) / 2 converges quadratically to the rotation of a
   // well-conditioned M with positive determinant (the re-smoothing's sums of matched
-  // neighbour frames nearly always are): 3-4 times faster than an SVD; anything else, or
-  // no convergence, takes the SVD
+  // neighbour frames nearly always are): cheaper than an SVD; anything else, or no
+  // convergence, takes the SVD
   const double scale = M.norm();
   if(scale > 0 && M.determinant() > 0.05 * scale * scale * scale)
   {
@@ -439,8 +439,7 @@ CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& m, const Correction_option
   // One sparse SPD matrix for the three row systems (3 unknowns per cell), solved by
   // conjugate gradients with a diagonal preconditioner, warm-started at the current frames
   // (the matchings changed only near the corrected edges).  An incomplete Cholesky
-  // preconditioner took as many seconds of CG, plus 2.3 s to factorise (its ordering
-  // mostly), on fandisk at 121k tets
+  // preconditioner saves no CG time and costs its factorisation
   {
     std::vector<Eigen::Triplet<double> > trip;
     trip.reserve(n * 9 * 5);
@@ -463,8 +462,8 @@ CGAL_HM_INLINE void resmooth_frames(Tetrahedral_mesh& m, const Correction_option
     }
     Eigen::SparseMatrix<double> A(int(3 * n), int(3 * n));
     A.setFromTriplets(trip.begin(), trip.end());
-    // where the current frames already solve the system to the tolerance (measured: every
-    // row at 206k fandisk tets), no iteration runs
+    // where the current frames already solve the system to the tolerance (the usual case
+    // after a correction), no iteration runs
     std::array<Eigen::VectorXd, 3> b, x0;
     bool solved = true;
     for(int d = 0; d < 3; ++d)

@@ -243,8 +243,7 @@ CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& m, const Integ
         // follow the segment from the centre to the corner: leave through the facet it
         // crosses.  A walk that only heads for the corner's coordinates may go round a
         // singular line and reach, in the chart beyond the line's cut, another grid point
-        // with the same coordinates (the sphere at hex 0.02 / tet 0.015 collapsed two
-        // hexes so).  The segment cannot meet a singular edge before its end (its points
+        // with the same coordinates (two hexes would collapse into one).  The segment cannot meet a singular edge before its end (its points
         // have at most one integer coordinate until then), so crossing an edge or a vertex
         // of the mesh on the way is harmless and taken by the lowest facet.  The visibility
         // rule below is only a fallback (a segment that left through a degenerate cell may

@@ -204,7 +204,7 @@ namespace internal {
 // pass that changed nothing, so the next step can start from that graph instead of
 // computing it again.  A graph that must be computed is updated from the classified edges
 // of the last one (`edges`): only the edges of the cells a step changed are classified
-// again (a whole graph costs ~0.09 s at 80k tets, an update ~0.025 s)
+// again, a fraction of the cost of a whole graph
 struct Fix_state
 {
   Singularity_graph graph;
@@ -368,8 +368,8 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
     std::set<int> improper_lines;
     const std::vector<int> line = line_networks(m, g, improper_lines);
     auto find = [&line](int v) { return line[v]; };
-    // the vertex -> cells index only once a vertex qualifies (it costs 0.07 s at 300k
-    // tets, and most passes, the last one always, find none)
+    // the vertex -> cells index only once a vertex qualifies (it costs a pass over the
+    // cells, and most passes, the last one always, find none)
     std::unique_ptr<Vertex_cell_index> index_ptr;
     std::set<int> touched; // the graph is stale around an earlier lift of this pass
     std::size_t done = 0;
