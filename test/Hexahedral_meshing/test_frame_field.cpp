@@ -302,6 +302,21 @@ static void test_analytic_shapes()
     HM_CHECK_EQ(plus, 8);
     HM_CHECK_EQ(minus, 8);
     HM_CHECK_EQ(g.boundary_vertices.size(), std::size_t(16));
+    // the 24 feature curves, one per sharp edge of the solid, each with one hex count: one
+    // hex across the 20 convex ones, three across the hole's walls
+    std::size_t curves = 0;
+    const std::vector<int> curve = HM::feature_edge_curves(m, &curves);
+    HM_CHECK_EQ(curves, std::size_t(24));
+    HM_CHECK_EQ(curve.size(), m.feature_edges.size());
+    const HM::Curve_hex_counts k = HM::curve_hex_counts(m, g);
+    HM_CHECK(k.curves == 24 && k.one == 20 && k.three == 4 && k.two == 0 && k.mixed == 0);
+    // a graph without one singular edge of a hole wall: that curve has two hexes across
+    // that edge and three across the others, so it switches
+    HM::Singularity_graph changed = g;
+    for(HM::Singular_edge& e : changed.edges)
+      if(e.surface && e.valence == 3) { e = changed.edges.back(); changed.edges.pop_back(); break; }
+    const HM::Curve_hex_counts k2 = HM::curve_hex_counts(m, changed);
+    HM_CHECK(k2.curves == 24 && k2.one == 20 && k2.three == 3 && k2.mixed == 1);
   }
   // cylinder: the two rims are convex sharp loops; each flat cap carries a cross field
   // aligned with its circle, of total index 1 (a disc): four +1/4 singularities, the

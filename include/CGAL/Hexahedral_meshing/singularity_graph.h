@@ -137,6 +137,33 @@ struct Singularity_graph
 };
 
 /// \ingroup PkgHexahedralMeshingRef
+/// The curves of the feature edges of a tet mesh: maximal chains of `Tetrahedral_mesh::feature_edges`
+/// through vertices with exactly two feature edges that are not feature corners (or closed
+/// loops).  Returns the curve of every feature edge, in the order of `feature_edges`; curves
+/// are numbered by their first feature edge.  `number_of_curves` receives their number.
+CGAL_HM_INLINE std::vector<int> feature_edge_curves(const Tetrahedral_mesh& mesh, std::size_t* number_of_curves = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// How many hexes the field puts across each feature curve (`feature_edge_curves()`): an
+/// edge has 2 if it is no singular edge (the two sides keep one normal axis), 1 or 3 if it
+/// is an admissible surface edge of valence 1 (convex) or 3 (concave).  A curve whose edges
+/// do not all have the same count switches somewhere along it: a crease end, or a change
+/// no hex mesh has; a sharp type across a nearly flat edge (valence 2) or an inadmissible
+/// one counts as such a switch too.
+struct Curve_hex_counts
+{
+  std::size_t curves = 0;
+  /// curves with one hex, two and three across every edge
+  std::size_t one = 0, two = 0, three = 0;
+  /// curves whose edges have different counts
+  std::size_t mixed = 0;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the hex counts of the feature curves of `mesh` under the singularity graph `graph`
+CGAL_HM_INLINE Curve_hex_counts curve_hex_counts(const Tetrahedral_mesh& mesh, const Singularity_graph& graph);
+
+/// \ingroup PkgHexahedralMeshingRef
 /// computes the singularity graph of `mesh` from its frames, matchings and normal axes
 /// (see `compute_matchings()`): the type of every interior edge (holonomy around it,
 /// the manual's "Conventions") and of every boundary edge (the fan closed by the hinge rotation and the

@@ -254,6 +254,7 @@ struct Pipeline_run
   rep.details.emplace_back("singular_boundary_vertices", double(r.singularities_before.boundary_vertices.size()));
   rep.details.emplace_back("singular_polylines", double(r.singularities_before.polylines.size()));
   rep.details.emplace_back("crease_ends", double(r.singularities_before.crease_ends.size()));
+  internal::add_figures(rep, internal::figures_of(curve_hex_counts(r.tets, r.singularities_before), false));
   finish_stage(STAGE_SINGULARITIES, t_sing,
                std::to_string(sc.singular_edges) + " singular edges (" + std::to_string(sc.admissible) +
                  " admissible, " + std::to_string(sc.compound) + " compound), zigzags " +
@@ -288,6 +289,7 @@ struct Pipeline_run
   rep.tet_vertices = long(r.tets.number_of_vertices());
   internal::add_figures(rep, internal::figures_of(corr));
   rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
+  internal::add_figures(rep, internal::figures_of(curve_hex_counts(r.tets, r.singularities_after), true));
   finish_stage(STAGE_CORRECTION, t_corr,
                std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
                  " compound splits, " + std::to_string(corr.line_lifts) + " line lifts, " + std::to_string(corr.line_drops) + " line drops (+" +

@@ -68,6 +68,20 @@ inline Report_figures figures_of(const Matching_info& m)
   return {{"matched_angle_max_deg", m.max_matched_angle_deg}, {"matched_angle_mean_deg", m.mean_matched_angle_deg}};
 }
 
+// the field's hex counts across the feature curves, after the field or after the correction
+inline Report_figures figures_of(const Curve_hex_counts& c, bool after_correction)
+{
+  if(after_correction)
+    return {{"feature_curves_one_hex_after_correction", double(c.one)},
+            {"feature_curves_two_hexes_after_correction", double(c.two)},
+            {"feature_curves_three_hexes_after_correction", double(c.three)},
+            {"feature_curves_switching_after_correction", double(c.mixed)}};
+  return {{"feature_curves_one_hex", double(c.one)},
+          {"feature_curves_two_hexes", double(c.two)},
+          {"feature_curves_three_hexes", double(c.three)},
+          {"feature_curves_switching", double(c.mixed)}};
+}
+
 inline Report_figures figures_of(const Correction_info& c)
 {
   return {{"matched_angle_max_after_correction_deg", c.matched_angle_after_correction},

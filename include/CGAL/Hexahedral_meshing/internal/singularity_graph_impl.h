@@ -16,7 +16,9 @@
 #include <cstddef>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 
 namespace CGAL {
@@ -989,6 +991,65 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
   internal::classify_listed_edges(m, e, nullptr);
   internal::build_boundary_data(m, e);
   return internal::assemble_singularity_graph(m, e);
+}
+
+CGAL_HM_INLINE std::vector<int> feature_edge_curves(const Tetrahedral_mesh& m, std::size_t* number_of_curves)
+{
+  const std::size_t n = m.feature_edges.size();
+  // the feature edges at every vertex; two edges at a vertex that is no corner and has
+  // exactly those two are one curve
+  std::map<int, std::vector<int> > at;
+  for(std::size_t e = 0; e < n; ++e)
+    for(int v : m.feature_edges[e]) at[v].push_back(int(e));
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int e) { return parent[e] == e ? e : parent[e] = find(parent[e]); };
+  for(const auto& va : at)
+    if(va.second.size() == 2 && !m.is_feature_corner(va.first))
+    {
+      const int a = find(va.second[0]), b = find(va.second[1]);
+      parent[(std::max)(a, b)] = (std::min)(a, b);
+    }
+  std::vector<int> curve(n, -1);
+  std::map<int, int> number;
+  for(std::size_t e = 0; e < n; ++e)
+  {
+    const int root = find(int(e));
+    auto it = number.find(root);
+    if(it == number.end()) it = number.emplace(root, int(number.size())).first;
+    curve[e] = it->second;
+  }
+  if(number_of_curves) *number_of_curves = number.size();
+  return curve;
+}
+
+CGAL_HM_INLINE Curve_hex_counts curve_hex_counts(const Tetrahedral_mesh& m, const Singularity_graph& g)
+{
+  std::map<std::array<int, 2>, int> hexes; // singular surface edges: their count, -1 if none fits
+  for(const Singular_edge& e : g.edges)
+    if(e.surface)
+      hexes[e.vertices] = e.admissible && (e.valence == 1 || e.valence == 3) ? e.valence : -1;
+  std::size_t number = 0;
+  const std::vector<int> curve = feature_edge_curves(m, &number);
+  std::vector<int> count(number, 0); // 0 none yet, -2 mixed
+  for(std::size_t e = 0; e < curve.size(); ++e)
+  {
+    const auto it = hexes.find(m.feature_edges[e]);
+    const int k = it == hexes.end() ? 2 : it->second;
+    int& c = count[curve[e]];
+    if(c == 0) c = k;
+    else if(c != k) c = -2;
+  }
+  Curve_hex_counts r;
+  r.curves = number;
+  for(int c : count)
+  {
+    if(c == 1) ++r.one;
+    else if(c == 2) ++r.two;
+    else if(c == 3) ++r.three;
+    else ++r.mixed;
+  }
+  return r;
 }
 
 } // namespace Hexahedral_meshing
