@@ -46,7 +46,12 @@ enum Resmoothing_method
 /// Options of `correct_singularities()`.
 struct Correction_options
 {
+  /// remove zigzags (`remove_zigzags()`, the paper's §5.2); off, the correction leaves them
+  /// to the map, which folds there: for studying a field as it is
   bool remove_zigzags = true;
+  /// split compound edges (`split_compound_edges()`, §5.3) and relabel boundary facets
+  /// (`relabel_boundary_facets()`); off, compound edges stay and the correction does not
+  /// fail on them (the map cannot follow them either)
   bool split_compounds = true;
   /// move interior singular lines off the smooth boundary vertices they run through
   /// (`lift_singular_lines()`)
