@@ -50,18 +50,26 @@ Pipeline_options pipeline_options_from(const NamedParameters& np)
   o.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), o.threads);
   o.memory_limit_mb = choose_parameter(get_parameter(np, internal_np::memory_limit), o.memory_limit_mb);
   o.progress = choose_parameter(get_parameter(np, internal_np::progress_callback), o.progress);
-  o.stop_after = STAGE_HEXES; // the one call always ends with hexes
   return o;
 }
 
-// the result of a run: the hexes only if they are valid (an invalid mesh is never handed out)
-inline Report finish_one_call(Pipeline_result&& r, Hex_mesh& hex_mesh)
+// the result of a run: the hexes only if they are valid (an invalid mesh is never handed
+// out); the rest of what the run produced to `stage_results` if given
+template <typename NamedParameters>
+Report finish_one_call(Pipeline_result&& r, Hex_mesh& hex_mesh, const NamedParameters& np)
 {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Pipeline_result* out =
+    choose_parameter(get_parameter(np, internal_np::stage_results), static_cast<Pipeline_result*>(nullptr));
   if(r.code == SUCCESS && r.report.valid)
     hex_mesh = std::move(r.hexes);
   else
     hex_mesh = Hex_mesh();
-  return std::move(r.report);
+  r.hexes = Hex_mesh();
+  Report report = r.report;
+  if(out) *out = std::move(r);
+  return report;
 }
 
 template <typename FaceGraph, typename NamedParameters>
@@ -119,7 +127,12 @@ inline Report input_error(const Error& e, Hex_mesh& hex_mesh, const std::string&
 /// - the option structs of the stages: `pipeline_options` (all of them at once),
 ///   `tetrahedralization_options`, `frame_field_options`, `correction_options`,
 ///   `map_options`, `post_processing_options`;
-/// - `vertex_point_map` (of `surface`; default: its internal point map).
+/// - `vertex_point_map` (of `surface`; default: its internal point map);
+/// - `stage_results`: a `Pipeline_result*` that receives everything else the run produced
+///   (the tet mesh, both singularity graphs, the map and its figures, the report; the hexes
+///   are in `hex_mesh` only).  `pipeline_options.stop_after` may end the run before the
+///   hexes (then `hex_mesh` is empty and the report not valid): the command line's
+///   `--stop-after`.
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Report hexahedral_mesh(const TriangleMesh& surface, Hex_mesh& hex_mesh,
                        const NamedParameters& np = parameters::default_values())
@@ -133,7 +146,7 @@ Report hexahedral_mesh(const TriangleMesh& surface, Hex_mesh& hex_mesh,
   {
     return internal::input_error(e, hex_mesh, "surface");
   }
-  return internal::finish_one_call(run_pipeline(soup, internal::pipeline_options_from(np)), hex_mesh);
+  return internal::finish_one_call(run_pipeline(soup, internal::pipeline_options_from(np)), hex_mesh, np);
 }
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -142,7 +155,7 @@ template <typename NamedParameters = parameters::Default_named_parameters>
 Report hexahedral_mesh(const Triangle_soup& surface, Hex_mesh& hex_mesh,
                        const NamedParameters& np = parameters::default_values())
 {
-  return internal::finish_one_call(run_pipeline(surface, internal::pipeline_options_from(np)), hex_mesh);
+  return internal::finish_one_call(run_pipeline(surface, internal::pipeline_options_from(np)), hex_mesh, np);
 }
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -152,7 +165,7 @@ template <typename NamedParameters = parameters::Default_named_parameters>
 Report hexahedral_mesh(const Tetrahedral_mesh& tets, Hex_mesh& hex_mesh,
                        const NamedParameters& np = parameters::default_values())
 {
-  return internal::finish_one_call(run_pipeline(tets, internal::pipeline_options_from(np)), hex_mesh);
+  return internal::finish_one_call(run_pipeline(tets, internal::pipeline_options_from(np)), hex_mesh, np);
 }
 
 /// \ingroup PkgHexahedralMeshingRef

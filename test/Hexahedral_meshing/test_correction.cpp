@@ -486,6 +486,14 @@ static void test_push_nodes()
   HM::Tetrahedral_mesh m1 = prepare();
   HM::Correction_info info;
   const HM::Singularity_graph g1 = HM::correct_singularities(m1, HM::Correction_options(), &info);
+  {
+    // with named parameters: the same correction
+    HM::Tetrahedral_mesh m2 = prepare();
+    HM::Correction_info info2;
+    const HM::Singularity_graph g2 =
+      HM::correct_singularities(m2, HM::parameters::correction_options(HM::Correction_options()).stage_info(&info2));
+    HM_CHECK(m2.matchings == m1.matchings && g2.edges.size() == g1.edges.size() && info2.node_pushes == info.node_pushes);
+  }
   std::cout << "push nodes: tet size " << size << ", " << nodes.size() << " nodes on the surface without the push, "
             << info.node_pushes << " pushes" << std::endl;
   HM_CHECK(!nodes.empty()); // the configuration the test is about

@@ -98,6 +98,16 @@ static void test_box_with_hole_and_order()
   const HM::Hex_quality q = HM::evaluate_hex_quality(processed, &r.surface);
   HM_CHECK(q.hausdorff_rel <= 2e-3);
   HM_CHECK(q.sj_min >= pi.sj_min_before - 1e-12); // smoothing never lowers the minimum
+  // the same stages with named parameters: the same hexes and figures
+  {
+    HM::Extraction_info ei2;
+    HM::Hex_mesh h2 = HM::extract_hexahedra(r.tets, r.map, HM::parameters::stage_info(&ei2));
+    HM_CHECK(h2.hexes == hex.hexes && h2.points == hex.points && ei2.grid_points == ei.grid_points);
+    HM::Post_processing_info pi2;
+    HM::post_process(h2, r.tets, r.surface,
+                     HM::parameters::post_processing_options(HM::Post_processing_options()).stage_info(&pi2));
+    HM_CHECK(h2.points == processed.points && pi2.smoothing_moves == pi.smoothing_moves);
+  }
   std::cout << "box-with-hole: " << processed.hexes.size() << " hexes, SJ min " << q.sj_min << " mean " << q.sj_mean
             << ", Hausdorff " << q.hausdorff_rel << std::endl;
 
@@ -259,6 +269,23 @@ static void test_one_call()
   HM_CHECK(hexes.points == reference.hexes.points);
   HM_CHECK(hexes.hexes == reference.hexes.hexes);
   HM_CHECK_EQ(stages.size(), std::size_t(6));
+  // what the stages produced, on request; a run stopped after the map gives no hexes
+  {
+    HM::Pipeline_result stages_out;
+    HM::Hex_mesh h2;
+    const HM::Report r2 = HM::hexahedral_mesh(sm, h2, HM::parameters::hex_size(0.1).tet_size(0.1).stage_results(&stages_out));
+    HM_CHECK(r2.valid && h2.hexes == hexes.hexes);
+    HM_CHECK_EQ(stages_out.tets.cells.size(), reference.tets.cells.size());
+    HM_CHECK(!stages_out.map.parameters.empty() && stages_out.hexes.hexes.empty());
+    HM_CHECK(stages_out.report.valid && stages_out.report.hexes == r2.hexes);
+    HM::Pipeline_options upto_map = o;
+    upto_map.stop_after = HM::STAGE_MAP;
+    HM::Pipeline_result mapped_out;
+    HM::Hex_mesh none_yet = reference.hexes;
+    const HM::Report r3 = HM::hexahedral_mesh(sm, none_yet, HM::parameters::pipeline_options(upto_map).stage_results(&mapped_out));
+    HM_CHECK(!r3.valid && r3.errors.empty() && none_yet.hexes.empty());
+    HM_CHECK(mapped_out.completed == int(HM::STAGE_MAP) && !mapped_out.map.parameters.empty());
+  }
   // a polygon soup
   HM::Hex_mesh from_soup;
   std::vector<std::vector<std::size_t> > polygons;

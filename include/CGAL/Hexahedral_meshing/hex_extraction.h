@@ -14,6 +14,7 @@
 #include <CGAL/Hexahedral_meshing/Hex_mesh.h>
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 #include <CGAL/Hexahedral_meshing/integer_grid_map.h>
+#include <CGAL/Hexahedral_meshing/parameters.h>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
@@ -44,6 +45,16 @@ struct Extraction_info
 /// checked here: use `check_hex_mesh()`.
 CGAL_HM_INLINE Hex_mesh extract_hexahedra(const Tetrahedral_mesh& mesh, const Integer_grid_map& map,
                                           Extraction_info* info = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the same with named parameters: `stage_info` (an `Extraction_info*` that receives the
+/// figures of the extraction)
+template <typename NamedParameters>
+Hex_mesh extract_hexahedra(const Tetrahedral_mesh& mesh, const Integer_grid_map& map, const NamedParameters& np)
+{
+  return extract_hexahedra(mesh, map, parameters::choose_parameter(parameters::get_parameter(np, internal_np::stage_info),
+                                                                   static_cast<Extraction_info*>(nullptr)));
+}
 
 } // namespace Hexahedral_meshing
 } // namespace CGAL

@@ -13,6 +13,9 @@
 #include <CGAL/Hexahedral_meshing/Hex_mesh.h>
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+#include <CGAL/Hexahedral_meshing/parameters.h>
+
+#include <type_traits>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
@@ -61,6 +64,20 @@ struct Post_processing_info
 CGAL_HM_INLINE void post_process(Hex_mesh& hexes, const Tetrahedral_mesh& tets, const Triangle_soup& surface,
                                  const Post_processing_options& options = Post_processing_options(),
                                  Post_processing_info* info = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the same with named parameters: `post_processing_options` (a `Post_processing_options`,
+/// default the defaults) and `stage_info` (a `Post_processing_info*`)
+template <typename NamedParameters>
+void post_process(Hex_mesh& hexes, const Tetrahedral_mesh& tets, const Triangle_soup& surface, const NamedParameters& np,
+                  typename std::enable_if<!std::is_same<NamedParameters, Post_processing_options>::value>::type* = nullptr)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  post_process(hexes, tets, surface,
+               choose_parameter(get_parameter(np, internal_np::post_processing_options), Post_processing_options()),
+               choose_parameter(get_parameter(np, internal_np::stage_info), static_cast<Post_processing_info*>(nullptr)));
+}
 
 } // namespace Hexahedral_meshing
 } // namespace CGAL

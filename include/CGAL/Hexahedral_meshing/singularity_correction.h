@@ -14,6 +14,7 @@
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 #include <CGAL/Hexahedral_meshing/Report.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
+#include <CGAL/Hexahedral_meshing/parameters.h>
 
 #include <string>
 #include <vector>
@@ -222,6 +223,18 @@ CGAL_HM_INLINE double max_matched_angle(const Tetrahedral_mesh& mesh);
 CGAL_HM_INLINE Singularity_graph correct_singularities(Tetrahedral_mesh& mesh,
                                                        const Correction_options& options = Correction_options(),
                                                        Correction_info* info = nullptr);
+
+/// \ingroup PkgHexahedralMeshingRef
+/// the same with named parameters: `correction_options` (a `Correction_options`, default
+/// the defaults) and `stage_info` (a `Correction_info*` that receives what it did)
+template <typename NamedParameters>
+Singularity_graph correct_singularities(Tetrahedral_mesh& mesh, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return correct_singularities(mesh, choose_parameter(get_parameter(np, internal_np::correction_options), Correction_options()),
+                               choose_parameter(get_parameter(np, internal_np::stage_info), static_cast<Correction_info*>(nullptr)));
+}
 
 } // namespace Hexahedral_meshing
 } // namespace CGAL
