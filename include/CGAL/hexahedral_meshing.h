@@ -100,14 +100,16 @@ Triangle_soup triangle_soup_of(const FaceGraph& g, const NamedParameters& np)
   return soup;
 }
 
-// a run whose input could not even be converted: the report says why
-inline Report input_error(const Error& e, Hex_mesh& hex_mesh, const std::string& input)
+// a run whose input could not even be converted: the report says why (and
+// `stage_results`, if given, has the error's code and that report)
+template <typename NamedParameters>
+Report input_error(const Error& e, Hex_mesh& hex_mesh, const std::string& input, const NamedParameters& np)
 {
-  hex_mesh = Hex_mesh();
-  Report rep;
-  rep.input = input;
-  rep.errors.push_back(e.what());
-  return rep;
+  Pipeline_result r;
+  r.code = e.code();
+  r.report.input = input;
+  r.report.errors.push_back(e.what());
+  return finish_one_call(std::move(r), hex_mesh, np);
 }
 
 } // namespace internal
@@ -144,7 +146,7 @@ Report hexahedral_mesh(const TriangleMesh& surface, Hex_mesh& hex_mesh,
   }
   catch(const Error& e)
   {
-    return internal::input_error(e, hex_mesh, "surface");
+    return internal::input_error(e, hex_mesh, "surface", np);
   }
   return internal::finish_one_call(run_pipeline(soup, internal::pipeline_options_from(np)), hex_mesh, np);
 }
@@ -185,13 +187,13 @@ Report hexahedral_mesh_from_polygon_soup(const PointRange& points, const Polygon
     if(corners.size() != 3)
       return internal::input_error(Error(INVALID_ARGUMENT, "hexahedral_mesh: a polygon has " + std::to_string(corners.size()) +
                                                              " vertices (triangles only)"),
-                                   hex_mesh, soup.name);
+                                   hex_mesh, soup.name, np);
     for(int i : corners)
       if(i < 0 || std::size_t(i) >= soup.points.size())
         return internal::input_error(Error(INVALID_ARGUMENT, "hexahedral_mesh: a polygon refers to point " +
                                                                std::to_string(i) + " of " +
                                                                std::to_string(soup.points.size())),
-                                     hex_mesh, soup.name);
+                                     hex_mesh, soup.name, np);
     soup.triangles.push_back({{corners[0], corners[1], corners[2]}});
   }
   return hexahedral_mesh(soup, hex_mesh, np);

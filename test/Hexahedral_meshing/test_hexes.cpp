@@ -301,6 +301,11 @@ static void test_one_call()
   HM_CHECK_EQ(bad.errors.size(), std::size_t(1));
   HM_CHECK(bad.errors.front().find("4 vertices") != std::string::npos);
   HM_CHECK(none.hexes.empty() && none.points.empty());
+  {
+    HM::Pipeline_result refused;
+    HM::hexahedral_mesh_from_polygon_soup(cube.points, polygons, none, HM::parameters::stage_results(&refused));
+    HM_CHECK(refused.code == HM::INVALID_ARGUMENT && refused.report.errors == bad.errors && refused.completed == -1);
+  }
   polygons.back() = {0, 1, 99};
   bad = HM::hexahedral_mesh_from_polygon_soup(cube.points, polygons, none);
   HM_CHECK(!bad.valid && bad.errors.front().find("point 99") != std::string::npos);
