@@ -9,7 +9,6 @@
 
 #include "hexmesh_input.h"
 
-#include <CGAL/hexahedral_meshing.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/IO/hex_io.h>
@@ -211,21 +210,14 @@ int main(int argc, char** argv)
       std::fflush(stdout);
     };
 
-  // the input read here, meshed by the one call; what the stages produced comes back in
-  // `r` for the files below, the hexes (only if valid) in `hexes`
+  // the input read here and meshed by the one call (hexmesh_input.h); `r` holds what the
+  // stages produced, for the files below
   HM::Pipeline_result r;
-  HM::Hex_mesh hexes;
   try
   {
     HM::Hexmesh_input in = HM::read_hexmesh_input(input, options.tetrahedralization.feature_angle, options.memory_limit_mb);
     if(!frames_file.empty()) HM::read_hexmesh_frames(in, frames_file, options);
-    options.input_name = in.name;
-    const auto np = HM::parameters::pipeline_options(options).stage_results(&r);
-    if(in.is_tet_mesh)
-      HM::hexahedral_mesh(in.tets, hexes, np);
-    else
-      HM::hexahedral_mesh(in.surface, hexes, np);
-    r.report.warnings.insert(r.report.warnings.begin(), in.warnings.begin(), in.warnings.end());
+    r = HM::run_pipeline(in, options);
   }
   catch(const HM::Error& e)
   {
@@ -258,8 +250,8 @@ int main(int argc, char** argv)
       HM::IO::write_integer_grid_map(prefix + ".map.vtk", r.tets, r.map);
     if(r.report.valid) // an invalid hex mesh is not written: exit 3 and the report say why
     {
-      HM::IO::write_hex_mesh(prefix + ".hex.mesh", hexes);
-      HM::IO::write_hex_mesh(prefix + ".hex.vtk", hexes);
+      HM::IO::write_hex_mesh(prefix + ".hex.mesh", r.hexes);
+      HM::IO::write_hex_mesh(prefix + ".hex.vtk", r.hexes);
     }
     HM::internal::write_file_atomically(prefix + ".report.json", r.report.to_json());
   }

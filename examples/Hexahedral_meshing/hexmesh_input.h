@@ -11,6 +11,7 @@
 
 #include "analytic_shapes.h"
 
+#include <CGAL/hexahedral_meshing.h>
 #include <CGAL/Hexahedral_meshing/pipeline.h>
 #include <CGAL/Hexahedral_meshing/memory_estimate.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
@@ -52,13 +53,11 @@ inline Hexmesh_input read_hexmesh_input(const std::string& name, double feature_
   else if(IO::is_volume_mesh_file(name))
   {
     struct stat st;
-    const double limit = memory_limit_mb > 0 ? memory_limit_mb * (1 << 20) : available_memory_bytes();
-    if(::stat(name.c_str(), &st) == 0 && 3. * double(st.st_size) > limit)
-      throw Error(INPUT_TOO_LARGE, name + ": reading " + std::to_string(long(st.st_size >> 20)) +
-                                     " MiB of tet mesh would need an estimated " +
-                                     std::to_string(long(3. * double(st.st_size) / (1 << 20))) +
-                                     " MiB of memory, more than the " + std::to_string(long(limit / (1 << 20))) +
-                                     " MiB available (use a coarser tet mesh, or --max-memory MIB to change the limit)");
+    if(::stat(name.c_str(), &st) == 0)
+      internal::check_memory(name + ": reading " + std::to_string(long(st.st_size >> 20)) + " MiB of tet mesh would",
+                             3. * double(st.st_size),
+                             memory_limit_mb > 0 ? memory_limit_mb * (1 << 20) : available_memory_bytes(),
+                             "use a coarser tet mesh");
     in.tets = IO::read_tetrahedral_mesh(name, feature_angle, &in.warnings);
     in.is_tet_mesh = true;
   }
@@ -78,12 +77,20 @@ inline void read_hexmesh_frames(Hexmesh_input& in, const std::string& frames_fil
   options.use_input_frames = true;
 }
 
-// runs the pipeline on what `read_hexmesh_input()` read, under the input's name; the
-// reading's warnings come first in the report
+// meshes what `read_hexmesh_input()` read with the one call, under the input's name: the
+// result holds what every stage produced, the hexes only if they are valid; the reading's
+// warnings come first in the report
 inline Pipeline_result run_pipeline(const Hexmesh_input& in, Pipeline_options options)
 {
   options.input_name = in.name;
-  Pipeline_result r = in.is_tet_mesh ? run_pipeline(in.tets, options) : run_pipeline(in.surface, options);
+  Pipeline_result r;
+  Hex_mesh hexes;
+  const auto np = parameters::pipeline_options(options).stage_results(&r);
+  if(in.is_tet_mesh)
+    hexahedral_mesh(in.tets, hexes, np);
+  else
+    hexahedral_mesh(in.surface, hexes, np);
+  r.hexes = std::move(hexes);
   r.report.warnings.insert(r.report.warnings.begin(), in.warnings.begin(), in.warnings.end());
   return r;
 }

@@ -252,7 +252,8 @@ static void test_one_call()
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = 0.1;
   o.hex_size = 0.1;
-  const HM::Pipeline_result reference = run_file("shape:cube", o);
+  // the library's own entry, which the one call must match
+  const HM::Pipeline_result reference = HM::run_pipeline(cube, o);
   HM_CHECK(reference.report.valid);
   // a Surface_mesh
   CGAL::Surface_mesh<HM::Point_3> sm;
@@ -312,7 +313,7 @@ static void test_one_call()
   // a tet mesh as raw arrays: the same hexes as from the surface it came from
   HM::Pipeline_options tets_only = o;
   tets_only.stop_after = HM::STAGE_TETS;
-  const HM::Pipeline_result t = run_file("shape:cube", tets_only);
+  const HM::Pipeline_result t = HM::run_pipeline(cube, tets_only);
   HM::Tetrahedral_mesh raw;
   raw.points = t.tets.points;
   raw.cells = t.tets.cells;

@@ -264,7 +264,7 @@ static void test_sizes_from_shape()
   HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
 }
 
-// Two cubes 1e-5 of the diagonal apart: no tet size keeps them apart, so the mesh is
+// Two unit cubes 3e-5 apart (about 1e-5 of the diagonal): no tet size keeps them apart, so the mesh is
 // refused (its boundary's Euler characteristic is not the surface's); with the repair the
 // two are meshed as one envelope, and the log says that the topology changed.  A surface
 // that needs no repair is wrapped only when asked.

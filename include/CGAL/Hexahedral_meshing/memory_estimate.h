@@ -11,6 +11,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_MEMORY_ESTIMATE_H
 
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
+#include <CGAL/Hexahedral_meshing/Error_code.h>
 #include <CGAL/Hexahedral_meshing/internal/system_memory.h>
 
 #include <algorithm>
@@ -89,6 +90,20 @@ inline double available_memory_bytes()
 /// the peak resident memory of this process so far, in bytes (`VmHWM` of
 /// `/proc/self/status`); 0 where it cannot be read
 inline double peak_resident_memory_bytes() { return internal::status_peak_resident_bytes(); }
+
+namespace internal {
+
+// throws INPUT_TOO_LARGE when `bytes` exceed `limit_bytes`, the memory limit of the run:
+// "WHAT need an estimated ... (REMEDY, or --max-memory MIB to change the limit)"
+inline void check_memory(const std::string& what, double bytes, double limit_bytes, const std::string& remedy)
+{
+  if(bytes > limit_bytes)
+    throw Error(INPUT_TOO_LARGE, what + " need an estimated " + std::to_string(long((std::min)(bytes, 1e18) / (1 << 20))) +
+                                   " MiB of memory, more than the " + std::to_string(long(limit_bytes / (1 << 20))) +
+                                   " MiB available (" + remedy + ", or --max-memory MIB to change the limit)");
+}
+
+} // namespace internal
 
 } // namespace Hexahedral_meshing
 } // namespace CGAL

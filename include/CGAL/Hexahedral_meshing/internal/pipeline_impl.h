@@ -33,15 +33,6 @@ inline std::string fixed(double x, int digits)
   return s.str();
 }
 
-/// throws INPUT_TOO_LARGE when `bytes` exceed the memory limit of the run
-inline void check_memory(const std::string& what, double bytes, double limit_bytes, const std::string& remedy)
-{
-  if(bytes > limit_bytes)
-    throw Error(INPUT_TOO_LARGE, what + " need an estimated " + std::to_string(long((std::min)(bytes, 1e18) / (1 << 20))) +
-                                   " MiB of memory, more than the " + std::to_string(long(limit_bytes / (1 << 20))) +
-                                   " MiB available (" + remedy + ", or --max-memory MIB to change the limit)");
-}
-
 // the map's figures in the report's details
 inline void report_map(Report& rep, const Map_info& mi, double hex_size)
 {
