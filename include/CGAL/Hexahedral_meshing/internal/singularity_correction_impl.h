@@ -216,6 +216,14 @@ struct Fix_state
   std::set<int> refined_rings;
 };
 
+// adds the vertices of the cells around x to `touched`: the region a fix step changed,
+// where the rest of its pass must not trust the graph it started from
+inline void mark_star(const Tetrahedral_mesh& m, const Vertex_cell_index& index, int x, std::set<int>& touched)
+{
+  for(int c : index.cells_of(x))
+    for(int v : m.cells[c]) touched.insert(v);
+}
+
 inline Singularity_graph take_graph(const Tetrahedral_mesh& m, Fix_state* cache)
 {
   if(cache && cache->valid)
@@ -413,8 +421,7 @@ inline std::size_t lift_singular_lines_step(Tetrahedral_mesh& m, Fix_state* cach
       }
       if(!lifted) continue;
       ++done;
-      for(int c : index.cells_of(x))
-        for(int v : m.cells[c]) touched.insert(v);
+      mark_star(m, index, x, touched);
     }
     lifts += done;
     if(done == 0)
@@ -527,8 +534,7 @@ inline std::size_t push_nodes_off_surface_step(Tetrahedral_mesh& m, Fix_state* c
       }
       if(!pushed) continue;
       ++done;
-      for(int c : index.cells_of(x))
-        for(int v : m.cells[c]) touched.insert(v);
+      mark_star(m, index, x, touched);
     }
     pushes += done;
     if(done == 0)
@@ -655,8 +661,7 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
         }
       if(!dropped) continue;
       ++done;
-      for(int c : index.cells_of(x))
-        for(int v : m.cells[c]) touched.insert(v);
+      mark_star(m, index, x, touched);
     }
     drops += done;
     if(done == 0)
@@ -863,8 +868,7 @@ inline std::size_t split_compound_edges_step(Tetrahedral_mesh& m, long* cells_ad
           {
             split = true;
             // the region of this split is stale in `g` for the rest of the pass
-            for(int c : index.cells_of(x))
-              for(int v : m.cells[c]) touched.insert(v);
+            mark_star(m, index, x, touched);
             touched.insert(p);
             touched.insert(q);
             break;
