@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Closed surfaces generated in code: cube, box with a square hole (genus 1), cylinder,
-// torus: the `shape:NAME` inputs of hexmesh, and fixtures of the tests and the benchmark.
+// torus, a roof with a flat ridge: the `shape:NAME` inputs of hexmesh, and fixtures of the tests and the benchmark.
 // Not part of the library: they are meshed like any input surface.
 
 #ifndef HEXAHEDRAL_MESHING_EXAMPLES_ANALYTIC_SHAPES_H
@@ -146,7 +146,61 @@ inline Triangle_soup make_torus_surface(double R = 1., double r = 0.4, int nu = 
   return s;
 }
 
-// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus"), at its
+// the surface of {0 <= x <= 1, -1 <= y <= 1, 0 <= z <= 1 - s(x) |y|}, s = tan of a half angle
+// varying linearly in x: a roof whose ridge (y = 0) is a crease of twice that angle between the
+// normals of its sides (by default from 52 degrees at x = 0 to 32 at x = 1, 42 on average: a
+// flat crease whose angle crosses 45 degrees).  Each face is oriented by its known outward side
+inline Triangle_soup make_ridge_surface(double half_angle0_deg = 26., double half_angle1_deg = 16., int nx = 20, int ny = 20)
+{
+  const double s0 = std::tan(half_angle0_deg * CGAL_PI / 180.), s1 = std::tan(half_angle1_deg * CGAL_PI / 180.);
+  Triangle_soup s;
+  s.name = "ridge";
+  auto height = [&](double x, double y) { return 1. - (s0 + (s1 - s0) * x) * std::abs(y); };
+  std::map<std::array<long, 3>, int> index;
+  auto vertex = [&](double x, double y, double z) {
+    const std::array<long, 3> k = {{std::lround(x * 1e6), std::lround(y * 1e6), std::lround(z * 1e6)}};
+    auto it = index.find(k);
+    if(it != index.end()) return it->second;
+    s.points.emplace_back(x, y, z);
+    return index[k] = int(s.points.size()) - 1;
+  };
+  auto triangle = [&](int a, int b, int c, const std::array<double, 3>& out) {
+    const Vector_3 n = CGAL::cross_product(s.points[b] - s.points[a], s.points[c] - s.points[a]);
+    if(n.x() * out[0] + n.y() * out[1] + n.z() * out[2] > 0) s.triangles.push_back({{a, b, c}});
+    else s.triangles.push_back({{a, c, b}});
+  };
+  auto quad = [&](int a, int b, int c, int d, const std::array<double, 3>& out) {
+    triangle(a, b, c, out);
+    triangle(a, c, d, out);
+  };
+  auto X = [&](int i) { return double(i) / nx; };
+  auto Y = [&](int j) { return -1. + 2. * j / ny; };
+  for(int i = 0; i < nx; ++i)
+    for(int j = 0; j < ny; ++j)
+    {
+      const double x0 = X(i), x1 = X(i + 1), y0 = Y(j), y1 = Y(j + 1);
+      quad(vertex(x0, y0, height(x0, y0)), vertex(x1, y0, height(x1, y0)), vertex(x1, y1, height(x1, y1)),
+           vertex(x0, y1, height(x0, y1)), {{0., 0., 1.}});
+      quad(vertex(x0, y0, 0), vertex(x1, y0, 0), vertex(x1, y1, 0), vertex(x0, y1, 0), {{0., 0., -1.}});
+    }
+  for(int i = 0; i < nx; ++i)
+    for(double y : {-1., 1.})
+    {
+      const double x0 = X(i), x1 = X(i + 1);
+      quad(vertex(x0, y, 0), vertex(x1, y, 0), vertex(x1, y, height(x1, y)), vertex(x0, y, height(x0, y)),
+           {{0., y, 0.}});
+    }
+  for(int j = 0; j < ny; ++j)
+    for(double x : {0., 1.})
+    {
+      const double y0 = Y(j), y1 = Y(j + 1);
+      quad(vertex(x, y0, 0), vertex(x, y1, 0), vertex(x, y1, height(x, y1)), vertex(x, y0, height(x, y0)),
+           {{x > 0.5 ? 1. : -1., 0., 0.}});
+    }
+  return s;
+}
+
+// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus", "ridge"), at its
 // default size; throws `Error(UNKNOWN_FORMAT)` for another name
 inline Triangle_soup make_analytic_shape(const std::string& name)
 {
@@ -154,7 +208,8 @@ inline Triangle_soup make_analytic_shape(const std::string& name)
   if(name == "box-with-hole") return make_box_with_hole_surface();
   if(name == "cylinder") return make_cylinder_surface();
   if(name == "torus") return make_torus_surface();
-  throw Error(UNKNOWN_FORMAT, "unknown analytic shape '" + name + "' (cube, box-with-hole, cylinder, torus)");
+  if(name == "ridge") return make_ridge_surface();
+  throw Error(UNKNOWN_FORMAT, "unknown analytic shape '" + name + "' (cube, box-with-hole, cylinder, torus, ridge)");
 }
 
 } // namespace Hexahedral_meshing

@@ -416,6 +416,62 @@ static void test_user_frames()
   HM_CHECK(all.find("CELLS " + std::to_string(2 * (g.edges.size() + g.boundary_vertices.size()))) != std::string::npos);
 }
 
+// a flat crease whose angle crosses 135 degrees along it is crossed by two hexes along its
+// whole length: the field marks it, no edge of it is singular (no switch), and its frames keep
+// an axis along the bisector of its two sides
+static void test_flat_crease()
+{
+  // 52 degrees between the normals at x = 0, 32 at x = 1: 42 on average
+  HM::Tetrahedral_mesh m = mesh_of(HM::make_ridge_surface(26., 16.), 0.04);
+  HM::Frame_field_info info;
+  HM::compute_frame_field(m, HM::Frame_field_options(), &info);
+  HM_CHECK_EQ(info.two_hex_chains, std::size_t(1));
+  HM_CHECK(info.two_hex_feature_edges >= 5);
+  HM_CHECK_EQ(info.two_hex_feature_edges, m.two_hex_feature_edges.size());
+  for(const auto& e : m.two_hex_feature_edges)
+  {
+    HM_CHECK(m.is_feature_edge(e[0], e[1]));
+    HM_CHECK(std::abs(m.points[e[0]].y()) < 1e-9 && std::abs(m.points[e[1]].y()) < 1e-9);
+  }
+  HM::compute_matchings(m);
+  const HM::Singularity_graph g = HM::compute_singularity_graph(m);
+  std::size_t singular_on_ridge = 0;
+  for(const HM::Singular_edge& e : g.edges)
+    if(e.surface && m.is_two_hex_feature_edge(e.vertices[0], e.vertices[1])) ++singular_on_ridge;
+  HM_CHECK_EQ(singular_on_ridge, std::size_t(0));
+  HM_CHECK_EQ(HM::curve_hex_counts(m, g).mixed, std::size_t(0));
+  // the cells on the ridge alone: an axis within a degree of the bisector (0, 0, 1) of its sides
+  std::size_t ridge_cells = 0, off = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+  {
+    const auto& t = m.cells[c];
+    bool on_ridge = false, on_other = false; // the corners' cells fit the rims too
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+      {
+        on_ridge = on_ridge || m.is_two_hex_feature_edge(t[i], t[j]);
+        on_other = on_other || (m.is_feature_edge(t[i], t[j]) && !m.is_two_hex_feature_edge(t[i], t[j]));
+      }
+    if(!on_ridge || on_other) continue;
+    ++ridge_cells;
+    const double best = m.frames[c].row(2).cwiseAbs().maxCoeff(); // |z| of the axis closest to z
+    if(best < std::cos(CGAL_PI / 180.)) ++off;
+  }
+  HM_CHECK(ridge_cells > 0);
+  HM_CHECK_EQ(off, std::size_t(0));
+  // the ridge's curve is the mesh's only one crossed by two hexes; off, nothing is marked
+  HM::Tetrahedral_mesh plain = mesh_of(HM::make_ridge_surface(26., 16.), 0.04);
+  HM::Frame_field_options o;
+  o.two_hex_flat_chains = false;
+  HM::compute_frame_field(plain, o);
+  HM::compute_matchings(plain);
+  HM_CHECK(plain.two_hex_feature_edges.empty());
+  const HM::Curve_hex_counts k = HM::curve_hex_counts(m, g);
+  std::cout << "ridge: " << m.cells.size() << " tets, " << info.two_hex_feature_edges << " two-hex edges, curves "
+            << k.one << " / " << k.two << " / " << k.three << " / " << k.mixed << "; without the rule "
+            << HM::curve_hex_counts(plain, HM::compute_singularity_graph(plain)).mixed << " switching" << std::endl;
+}
+
 int main()
 {
   test_spherical_harmonics();
@@ -423,5 +479,6 @@ int main()
   test_analytic_shapes();
   test_models();
   test_user_frames();
+  test_flat_crease();
   return hm_test::finish("test_frame_field");
 }

@@ -348,6 +348,10 @@ int main()
   // the chords of the rims and of the tube are 2.97e-3 and 14e-3 off)
   check_curved("shape:cylinder", HM::Tetrahedralization_options().tet_size, 2, 0.035, 2e-3);
   check_curved("shape:torus", 0.015, 0, 0.018, 2e-3);
+  // a flat crease whose angle crosses 135 degrees: crossed by two hexes along its length,
+  // its sides one boundary plane of the map (closest frames switch along it, and the map
+  // folds there)
+  check_curved("shape:ridge", HM::Tetrahedralization_options().tet_size, 2, HM::Pipeline_options().hex_size, 2e-3);
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();

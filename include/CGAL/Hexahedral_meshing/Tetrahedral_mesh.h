@@ -48,6 +48,10 @@ public:
   std::vector<std::array<int, 2> > feature_edges;
   /// feature corners (vertices), sorted
   std::vector<int> feature_corners;
+  /// the feature edges that the frame field crosses with two hexes, not one or three: the
+  /// flat creases (`compute_frame_field()` fills it, see
+  /// `Frame_field_options::two_hex_flat_chains`); sorted, a subset of `feature_edges`
+  std::vector<std::array<int, 2> > two_hex_feature_edges;
 
   /// per-cell frame (columns U, V, W), filled by the frame-field stage
   std::vector<Eigen::Matrix3d> frames;
@@ -132,6 +136,12 @@ public:
   {
     std::array<int, 2> e = {{std::min(a, b), std::max(a, b)}};
     return std::binary_search(feature_edges.begin(), feature_edges.end(), e);
+  }
+  /// whether {a,b} is a feature edge crossed by two hexes (`two_hex_feature_edges`)
+  bool is_two_hex_feature_edge(int a, int b) const
+  {
+    std::array<int, 2> e = {{std::min(a, b), std::max(a, b)}};
+    return std::binary_search(two_hex_feature_edges.begin(), two_hex_feature_edges.end(), e);
   }
   bool is_feature_corner(int v) const
   {
@@ -238,6 +248,28 @@ inline std::vector<char> boundary_vertex_flags(const Tetrahedral_mesh& m)
         for(int v : m.facet(int(c), i)) on_boundary[v] = 1;
   return on_boundary;
 }
+
+// The normals the frames follow on the boundary.  Across a two-hex feature edge both sides
+// carry one normal axis, so near it a facet follows a blend of its own normal and the
+// bisector of the edge's two sides: the bisector on the crease, back to its own normal over
+// a few rings of vertices, about 15 degrees per ring, so that the frames turn smoothly and
+// no matching between neighbouring frames is a near tie (a sudden 45-degree turn would
+// read as a quarter turn or not by chance).  Far from such edges, and on a mesh without
+// them, every facet keeps its own normal.
+struct Boundary_normal_targets
+{
+  std::vector<char> banded;             // per 4 c + i: the facet follows `target`
+  std::vector<Eigen::Vector3d> target;  // per 4 c + i
+  // the bisector of the two sides' unit normals at each two-hex feature edge (same order)
+  std::vector<Eigen::Vector3d> bisector;
+  Eigen::Vector3d operator()(int c, int i, const Eigen::Vector3d& own) const
+  {
+    const std::size_t f = std::size_t(c) * 4 + std::size_t(i);
+    return f < banded.size() && banded[f] ? target[f] : own;
+  }
+};
+// the targets of `m` (empty without two-hex feature edges).  The adjacency must be built
+CGAL_HM_INLINE Boundary_normal_targets boundary_normal_targets(const Tetrahedral_mesh& m);
 } // namespace internal
 
 /// \ingroup PkgHexahedralMeshingRef

@@ -35,6 +35,13 @@ struct Frame_field_options
   double boundary_weight = 100.;
   /// align one axis to the tangent of sharp feature edges in the cells that contain them
   bool align_to_features = true;
+  /// cross with two hexes (no singular edge: one normal axis on both sides, an axis of the
+  /// crease cells along the bisector of its sides' normals) the feature chains -- feature
+  /// edges joined through every vertex with two of them -- whose sides' normals differ by
+  /// less than 45 degrees on average (flatter than 135 degrees).  The closest frames would
+  /// read one hex across the sharper edges of such a chain and two across the others, and
+  /// switch between them.  Fills `Tetrahedral_mesh::two_hex_feature_edges`
+  bool two_hex_flat_chains = true;
   /// relative residual and iteration cap of the conjugate-gradient solve
   double cg_tolerance = 1e-5;
   int cg_max_iterations = 3000;
@@ -45,6 +52,9 @@ struct Frame_field_options
 struct Frame_field_info
 {
   std::size_t feature_cells = 0, boundary_cells = 0, free_cells = 0;
+  /// feature chains crossed by two hexes (`Frame_field_options::two_hex_flat_chains`) and
+  /// their edges
+  std::size_t two_hex_chains = 0, two_hex_feature_edges = 0;
   int cg_iterations = 0;
   double cg_relative_residual = 0;
   /// smoothness energy sum_f w_f |q_s - q_t|^2 / sum_f w_f (spherical-harmonic distance

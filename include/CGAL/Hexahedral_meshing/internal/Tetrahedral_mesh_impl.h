@@ -10,6 +10,7 @@
 #include <CGAL/Hexahedral_meshing/Tetrahedral_mesh.h>
 
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -614,6 +615,93 @@ CGAL_HM_INLINE void complete_boundary_annotations(Tetrahedral_mesh& m)
                           m.feature_corners.end());
 }
 
+
+CGAL_HM_INLINE Boundary_normal_targets boundary_normal_targets(const Tetrahedral_mesh& m)
+{
+  Boundary_normal_targets t;
+  const std::vector<std::array<int, 2> >& soft = m.two_hex_feature_edges;
+  if(soft.empty()) return t;
+  const std::size_t nf = m.cells.size() * 4;
+  std::vector<Eigen::Vector3d> normal(nf, Eigen::Vector3d::Zero());
+  std::map<std::array<int, 2>, std::vector<int> > edge_facets; // boundary edge -> facets 4 c + i
+  std::vector<std::vector<int> > adjacent(m.points.size());    // boundary vertex neighbours
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      if(m.neighbors[c][i] >= 0) continue;
+      const std::array<int, 3> f = m.facet(int(c), i);
+      const Eigen::Vector3d p0 = eigen_point(m.points[f[0]]), p1 = eigen_point(m.points[f[1]]),
+                            p2 = eigen_point(m.points[f[2]]);
+      const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+      if(n.norm() > 0) normal[4 * c + i] = n.normalized();
+      for(int k = 0; k < 3; ++k)
+      {
+        const int a = f[k], b = f[(k + 1) % 3];
+        edge_facets[{{(std::min)(a, b), (std::max)(a, b)}}].push_back(int(4 * c + i));
+        adjacent[a].push_back(b);
+      }
+    }
+  // per two-hex edge: the bisector and the rings of vertices over which facets turn back
+  std::vector<int> rings(soft.size(), 0);
+  t.bisector.assign(soft.size(), Eigen::Vector3d::Zero());
+  for(std::size_t e = 0; e < soft.size(); ++e)
+  {
+    const auto it = edge_facets.find(soft[e]);
+    if(it == edge_facets.end() || it->second.size() != 2) continue;
+    const Eigen::Vector3d n1 = normal[it->second[0]], n2 = normal[it->second[1]];
+    if((n1 + n2).norm() < 1e-6) continue; // a cusp: no bisector
+    t.bisector[e] = (n1 + n2).normalized();
+    const double half_deg = 0.5 * std::acos((std::max)(-1., (std::min)(1., n1.dot(n2)))) * 180. / CGAL_PI;
+    rings[e] = (std::max)(1, int(std::ceil(half_deg / 15.)));
+  }
+  // breadth-first rings over the boundary edges from the two-hex edges' vertices; each
+  // vertex remembers the edge it was reached from (the first in order on ties)
+  std::vector<int> ring(m.points.size(), -1), source(m.points.size(), -1);
+  // the other feature edges keep their own sides' normals: the rings do not cross them
+  std::vector<char> hard(m.points.size(), 0);
+  for(const auto& e : m.feature_edges)
+    if(!m.is_two_hex_feature_edge(e[0], e[1])) hard[e[0]] = hard[e[1]] = 1;
+  std::vector<int> queue;
+  for(std::size_t e = 0; e < soft.size(); ++e)
+    if(rings[e] > 0)
+      for(int v : soft[e])
+        if(ring[v] < 0) { ring[v] = 0; source[v] = int(e); queue.push_back(v); }
+  const int deepest = queue.empty() ? 0 : *std::max_element(rings.begin(), rings.end());
+  for(std::size_t q = 0; q < queue.size(); ++q)
+  {
+    const int v = queue[q];
+    if(ring[v] >= deepest) continue;
+    std::vector<int> next = adjacent[v];
+    std::sort(next.begin(), next.end());
+    for(int w : next)
+      if(ring[w] < 0 && !hard[w]) { ring[w] = ring[v] + 1; source[w] = source[v]; queue.push_back(w); }
+  }
+  t.banded.assign(nf, 0);
+  t.target.assign(nf, Eigen::Vector3d::Zero());
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(normal[f].squaredNorm() == 0) continue;
+    const std::array<int, 3> v = m.facet(int(f / 4), int(f % 4));
+    int nearest = -1;
+    for(int x : v)
+      if(ring[x] >= 0 && (nearest < 0 || ring[x] < ring[nearest])) nearest = x;
+    if(nearest < 0) continue;
+    bool on_hard_edge = false;
+    for(int k = 0; k < 3; ++k)
+      on_hard_edge = on_hard_edge || (m.is_feature_edge(v[k], v[(k + 1) % 3]) &&
+                                      !m.is_two_hex_feature_edge(v[k], v[(k + 1) % 3]));
+    if(on_hard_edge) continue;
+    const int e = source[nearest];
+    double mean = 0;
+    for(int x : v) mean += ring[x] >= 0 ? (std::min)(ring[x], rings[e]) : rings[e];
+    const double s = mean / (3. * rings[e]);
+    const Eigen::Vector3d& b = t.bisector[e];
+    if(s >= 1 || b.dot(normal[f]) <= 0) continue;
+    t.banded[f] = 1;
+    t.target[f] = ((1 - s) * b + s * normal[f]).normalized();
+  }
+  return t;
+}
 } // namespace internal
 
 CGAL_HM_INLINE Triangle_soup boundary_surface(const Tetrahedral_mesh& m)

@@ -18,7 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 namespace CGAL {
@@ -194,6 +196,50 @@ inline std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_edge_
   return feature_normals;
 }
 
+// Which feature chains the field crosses with two hexes (see
+// `Frame_field_options::two_hex_flat_chains`): the chains are unions of feature edges
+// through the vertices with exactly two of them (corners included, so that a hard part and
+// a soft part of one chain do not meet: that junction would be a crease end)
+inline std::size_t mark_two_hex_chains(Tetrahedral_mesh& m, const Frame_geometry& g)
+{
+  const std::size_t n = m.feature_edges.size();
+  m.two_hex_feature_edges.clear();
+  if(n == 0) return 0;
+  std::map<int, std::vector<int> > at;
+  for(std::size_t e = 0; e < n; ++e)
+    for(int v : m.feature_edges[e]) at[v].push_back(int(e));
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int e) { return parent[e] == e ? e : parent[e] = find(parent[e]); };
+  for(const auto& va : at)
+    if(va.second.size() == 2)
+    {
+      const int a = find(va.second[0]), b = find(va.second[1]);
+      parent[(std::max)(a, b)] = (std::min)(a, b);
+    }
+  // the angle between the two sides' normals, integrated along each chain
+  const std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > normals = feature_edge_normals(m, g);
+  std::vector<double> angle(n, 0), length(n, 0);
+  for(std::size_t e = 0; e < n; ++e)
+  {
+    const auto it = normals.find(m.feature_edges[e]);
+    if(it == normals.end() || it->second.size() != 2) continue;
+    const double l = (to_eigen(m.points[m.feature_edges[e][0]]) - to_eigen(m.points[m.feature_edges[e][1]])).norm();
+    const double a = std::acos((std::max)(-1., (std::min)(1., it->second[0].dot(it->second[1]))));
+    angle[find(int(e))] += l * a;
+    length[find(int(e))] += l;
+  }
+  std::size_t chains = 0;
+  for(std::size_t e = 0; e < n; ++e)
+  {
+    const int r = find(int(e));
+    if(!(length[r] > 0 && angle[r] / length[r] < 0.25 * CGAL_PI)) continue;
+    m.two_hex_feature_edges.push_back(m.feature_edges[e]);
+    if(r == int(e)) ++chains;
+  }
+  return chains; // feature_edges is sorted, so is the subset
+}
+
 inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_field_options& o)
 {
   const std::size_t n = m.cells.size();
@@ -203,6 +249,10 @@ inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Fram
   k.lambda.assign(n, 0.);
   std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_normals;
   if(o.align_to_features) feature_normals = feature_edge_normals(m, g);
+  const Boundary_normal_targets targets = boundary_normal_targets(m);
+  // a two-hex edge's frame: an axis along the bisector of its sides' normals
+  for(std::size_t e = 0; e < m.two_hex_feature_edges.size(); ++e)
+    if(targets.bisector[e].squaredNorm() > 0) feature_normals[m.two_hex_feature_edges[e]] = {targets.bisector[e]};
   static const int cell_edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   auto add_hard = [&](std::size_t c, const Eigen::Matrix3d& F, double items) {
     k.kind[c] = FEATURE_FRAME;
@@ -220,7 +270,7 @@ inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Fram
     for(int i = 0; i < 4; ++i)
       if(m.neighbors[c][i] < 0 && g.area[c][i] > 0 && g.normal[c][i].squaredNorm() > 0.5)
       {
-        own.push_back(g.normal[c][i]);
+        own.push_back(targets(int(c), i, g.normal[c][i]));
         own_area.push_back(g.area[c][i]);
       }
     // a sharp edge of the cell: one axis along it; the rotation about it fitted to the
@@ -233,8 +283,9 @@ inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Fram
         const int a = t[e[0]], b = t[e[1]];
         auto it = feature_normals.find({{std::min(a, b), std::max(a, b)}});
         if(it == feature_normals.end()) continue;
+        const bool two_hex = m.is_two_hex_feature_edge(a, b);
         edge_frames.push_back(feature_edge_frame(to_eigen(m.points[b]) - to_eigen(m.points[a]),
-                                                 own.empty() ? it->second : own));
+                                                 own.empty() || two_hex ? it->second : own));
       }
     if(!edge_frames.empty())
     {
@@ -467,6 +518,9 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   if(o.smoothing_iterations < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of iterations");
   if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
   const Frame_geometry g(m);
+  m.two_hex_feature_edges.clear();
+  if(o.align_to_features && o.two_hex_flat_chains) info.two_hex_chains = mark_two_hex_chains(m, g);
+  info.two_hex_feature_edges = m.two_hex_feature_edges.size();
   const Frame_constraints k = frame_constraints(m, g, o);
   info.feature_cells = k.hard_frame.size();
   info.boundary_cells = k.circles.size();

@@ -108,6 +108,7 @@ struct Resmoothing_terms
       single_normal(mesh.cells.size()), single_a(mesh.cells.size())
   {
     const std::size_t n = m.cells.size();
+    const Boundary_normal_targets targets = boundary_normal_targets(m);
     // weights: area / centroid distance, as for the field
     std::vector<Eigen::Vector3d> centroid(n);
     for(std::size_t c = 0; c < n; ++c)
@@ -130,7 +131,7 @@ struct Resmoothing_terms
         {
           const std::pair<int, int> ax = m.parameter_normal_axis(int(c), i);
           const Eigen::Vector3d a = double(ax.second) * Eigen::Vector3d::Unit(ax.first);
-          const Eigen::Vector3d normal = nv.normalized();
+          const Eigen::Vector3d normal = targets(int(c), i, Eigen::Vector3d(nv.normalized()));
           const double lambda = boundary_weight * area /
                                 (std::max)((centroid[c] - point_vector(m.points[m.facet(int(c), i)[0]])).norm(), 1e-300);
           bNa[c] += lambda * normal * a.transpose();

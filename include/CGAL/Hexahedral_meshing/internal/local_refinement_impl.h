@@ -142,6 +142,14 @@ CGAL_HM_INLINE int split_edge(Tetrahedral_mesh& m, int a, int b, Vertex_cell_ind
     m.feature_edges.push_back({{std::min(a, mv), std::max(a, mv)}});
     m.feature_edges.push_back({{std::min(b, mv), std::max(b, mv)}});
     std::sort(m.feature_edges.begin(), m.feature_edges.end());
+    if(m.is_two_hex_feature_edge(a, b))
+    {
+      auto& soft = m.two_hex_feature_edges;
+      soft.erase(std::lower_bound(soft.begin(), soft.end(), e));
+      soft.push_back({{std::min(a, mv), std::max(a, mv)}});
+      soft.push_back({{std::min(b, mv), std::max(b, mv)}});
+      std::sort(soft.begin(), soft.end());
+    }
   }
   if(index)
     for(std::size_t k = 0; k < ring.size(); ++k)

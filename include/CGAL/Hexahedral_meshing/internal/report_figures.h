@@ -60,7 +60,9 @@ inline Report_figures figures_of(const Frame_field_info& f)
           {"field_cg_iterations", double(f.cg_iterations)},
           {"field_linear_seconds", f.seconds_linear},
           {"field_smoothing_seconds", f.seconds_smoothing},
-          {"field_smoothing_sweeps", double(f.smoothing_sweeps)}};
+          {"field_smoothing_sweeps", double(f.smoothing_sweeps)},
+          {"field_two_hex_chains", double(f.two_hex_chains)},
+          {"field_two_hex_feature_edges", double(f.two_hex_feature_edges)}};
 }
 
 inline Report_figures figures_of(const Matching_info& m)

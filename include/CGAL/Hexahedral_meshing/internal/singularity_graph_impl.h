@@ -324,13 +324,14 @@ CGAL_HM_INLINE Matching_info compute_matchings(Tetrahedral_mesh& m)
   m.matchings.assign(n, {{0, 0, 0, 0}});
   m.normal_axes.assign(n, {{-1, -1, -1, -1}});
   std::vector<std::array<double, 4> > angle(n, {{0, 0, 0, 0}});
+  const Boundary_normal_targets targets = boundary_normal_targets(m);
   parallel_for_each_index(n, [&](std::size_t c) {
     for(int i = 0; i < 4; ++i)
     {
       const int nb = m.neighbors[c][i];
       if(nb < 0)
       {
-        const Eigen::Vector3d normal = facet_unit_normal(m, int(c), i);
+        const Eigen::Vector3d normal = targets(int(c), i, facet_unit_normal(m, int(c), i));
         int best = 0;
         double bd = -1;
         for(int k = 0; k < 3; ++k)
