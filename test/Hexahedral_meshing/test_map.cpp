@@ -10,6 +10,7 @@
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/internal/map_untangling.h>
+#include <CGAL/Hexahedral_meshing/internal/map_folds.h>
 
 #include "test_meshes.h"
 #include "test_support.h"
@@ -400,6 +401,59 @@ static void test_untangling()
   HM_CHECK(std::abs(y[0]) < 1 && std::abs(y[1]) < 1 && std::abs(y[2]) < 1);
 }
 
+// The fold sites of a map: the identity map of a Kuhn cube with two groups of cells turned
+// inside out (two corners swapped), far apart: two clusters, the larger first, each centred
+// on its cells and naming the nearest singular edge and feature edge
+static void test_fold_sites()
+{
+  HM::Tetrahedral_mesh m = kuhn_cube(4);
+  m.feature_edges.clear(); // the cube's edges: one is put back below
+  HM::internal::Corner_parameters par(m.cells.size());
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int l = 0; l < 4; ++l)
+    {
+      const HM::Point_3& p = m.points[m.cells[c][l]];
+      par[c][l] = Eigen::Vector3d(p.x(), p.y(), p.z());
+    }
+  auto centroid = [&](std::size_t c) {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for(int v : m.cells[c]) s += Eigen::Vector3d(m.points[v].x(), m.points[v].y(), m.points[v].z());
+    return Eigen::Vector3d(s / 4.);
+  };
+  // the six cells of the unit cube at the origin and the one nearest to (3.5, 3.5, 3.5)
+  std::vector<std::size_t> near_low;
+  std::size_t high = 0;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+  {
+    if((centroid(c) - Eigen::Vector3d(0.5, 0.5, 0.5)).norm() < 0.4) near_low.push_back(c);
+    if((centroid(c) - Eigen::Vector3d(3.5, 3.5, 3.5)).norm() < (centroid(high) - Eigen::Vector3d(3.5, 3.5, 3.5)).norm())
+      high = c;
+  }
+  HM_CHECK_EQ(near_low.size(), std::size_t(6));
+  for(std::size_t c : near_low) std::swap(par[c][0], par[c][1]);
+  std::swap(par[high][0], par[high][1]);
+  HM::Singularity_graph g;
+  g.edges.resize(1);
+  g.edges[0].vertices = {{m.cells[high][0], m.cells[high][1]}};
+  const std::vector<HM::Map_fold> folds = HM::internal::map_folds(m, g, par, 5);
+  HM_CHECK_EQ(folds.size(), std::size_t(2));
+  if(folds.size() != 2) return;
+  HM_CHECK_EQ(folds[0].cells, long(near_low.size()));
+  HM_CHECK_EQ(folds[1].cells, 1L);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(std::size_t c : near_low) mean += centroid(c) / double(near_low.size());
+  for(int d = 0; d < 3; ++d) HM_CHECK_NEAR(folds[0].centre[d], mean[d], 1e-12);
+  HM_CHECK_EQ(folds[1].nearest_edge, 0);
+  HM_CHECK(folds[1].edge_distance < 1.);
+  // without feature edges none is named; with one, it is
+  HM_CHECK_EQ(folds[0].nearest_feature_edge[0], -1);
+  m.feature_edges = {{{m.cells[near_low[0]][0], m.cells[near_low[0]][1]}}};
+  if(m.feature_edges[0][0] > m.feature_edges[0][1]) std::swap(m.feature_edges[0][0], m.feature_edges[0][1]);
+  const std::vector<HM::Map_fold> again = HM::internal::map_folds(m, g, par, 1);
+  HM_CHECK_EQ(again.size(), std::size_t(1));
+  HM_CHECK(again[0].nearest_feature_edge == m.feature_edges[0] && again[0].feature_distance < 1.);
+}
+
 // A sheet of quarter turns about z on one unit square of the plane z = 2 of a Kuhn cube,
 // touching the face x = 0: its edge (0,1,2)-(1,1,2) is singular with transverse
 // coordinates x and y, and x is the face's integer at (0,1,2).  The tet with three corners
@@ -685,6 +739,7 @@ static void test_boundary_spanning_splits()
 
 int main()
 {
+  test_fold_sites();
   test_boundary_spanning_splits();
   test_rounding_without_collapse();
   test_local_stiffening();

@@ -117,6 +117,27 @@ inline CGAL::Orientation parameter_orientation(const std::array<Eigen::Vector3d,
 } // namespace internal
 
 /// \ingroup PkgHexahedralMeshingRef
+/// A place where the continuous map (integers free) folds, untangled or not: a cluster of
+/// its flipped cells (sharing vertices), and the singular line or feature curve nearest to
+/// it, so that a report can say where the field is not meshable.
+struct Map_fold
+{
+  long cells = 0;
+  /// the mean of the cluster's cell centroids
+  std::array<double, 3> centre = {{0, 0, 0}};
+  /// the singular edge nearest to the centre (index into `Singularity_graph::edges`, -1
+  /// if the graph has none), the distance to its midpoint, and the ends of its polyline
+  /// (vertex indices; an interior line's ends are on the surface or at nodes)
+  int nearest_edge = -1;
+  double edge_distance = 0;
+  std::array<int, 2> line_ends = {{-1, -1}};
+  /// the feature edge nearest to the centre (vertex pair, -1 -1 if the mesh has none) and
+  /// the distance to its midpoint
+  std::array<int, 2> nearest_feature_edge = {{-1, -1}};
+  double feature_distance = 0;
+};
+
+/// \ingroup PkgHexahedralMeshingRef
 /// Figures of `compute_integer_grid_map()`.
 struct Map_info
 {
@@ -154,6 +175,9 @@ struct Map_info
   /// its untangling, and the untangling's L-BFGS iterations (0 if it did not run)
   double continuous_min_det = 0, untangled_min_det = 0;
   long continuous_untangling_iterations = 0;
+  /// where the continuous map still folds (after its untangling if it ran): the largest
+  /// clusters of its flipped cells, largest first, at most 5
+  std::vector<Map_fold> folds;
   /// cells the constraints alone make flat (one coordinate with the same expression in the
   /// free variables on all four corners, e.g. a singular line whose transverse coordinate
   /// is a boundary patch's integer): a lower bound of `degenerate_cells` that only a

@@ -16,6 +16,7 @@
 #include <CGAL/Hexahedral_meshing/internal/map_energy.h>
 #include <CGAL/Hexahedral_meshing/internal/map_rounding.h>
 #include <CGAL/Hexahedral_meshing/internal/map_repairs.h>
+#include <CGAL/Hexahedral_meshing/internal/map_folds.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
@@ -34,6 +35,7 @@
 namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
+
 
 // the continuous minimiser of the energy (integers free), from one factorisation of the
 // reduced system; `chol` keeps the factorisation for the rounding
@@ -212,7 +214,10 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
     info.continuous_untangling_iterations = ui.lbfgs_iterations;
     info.flipped_cells_untangled = u.flipped;
     info.degenerate_cells_untangled = u.degenerate;
+    if(u.flipped > 0) info.folds = map_folds(m, graph, u.par, 5);
   }
+  else if(info.flipped_cells_continuous > 0)
+    info.folds = map_folds(m, graph, best.par, 5);
   info.seconds_continuous_untangling = timer.time();
   timer.reset();
 

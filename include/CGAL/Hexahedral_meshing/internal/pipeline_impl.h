@@ -54,10 +54,43 @@ inline std::string positions(const Tetrahedral_mesh& m, const std::vector<int>& 
   return where.str();
 }
 
+// where the continuous map folds: the largest clusters of its flipped cells (at most 3),
+// each with the nearest singular line (valence, ends) and feature edge, distances relative
+// to the diagonal
+inline std::string fold_sites(const Map_info& mi, const Tetrahedral_mesh& m, const Singularity_graph& g)
+{
+  if(mi.folds.empty()) return std::string();
+  const double diagonal = m.bbox_diagonal();
+  std::ostringstream out;
+  out.precision(3);
+  out << "; it folds at";
+  const std::size_t shown = (std::min)(mi.folds.size(), std::size_t(3));
+  for(std::size_t k = 0; k < shown; ++k)
+  {
+    const Map_fold& f = mi.folds[k];
+    out << (k ? ";" : "") << " " << f.cells << " cells around (" << f.centre[0] << " " << f.centre[1] << " "
+        << f.centre[2] << ")";
+    if(f.nearest_edge >= 0)
+    {
+      const Singular_edge& e = g.edges[std::size_t(f.nearest_edge)];
+      out << ", " << f.edge_distance / diagonal << " from a " << (f.line_ends[0] >= 0 && f.line_ends[0] == f.line_ends[1] ? "closed " : "")
+          << "valence-" << e.valence << " " << (e.surface ? "surface" : "interior") << " singular line";
+      if(f.line_ends[0] >= 0 && f.line_ends[0] == f.line_ends[1]) out << " through " << positions(m, {f.line_ends[0]});
+      else if(f.line_ends[0] >= 0)
+        out << " from " << positions(m, {f.line_ends[0]}) << " to " << positions(m, {f.line_ends[1]});
+    }
+    if(f.nearest_feature_edge[0] >= 0 && f.feature_distance < 0.1 * diagonal)
+      out << ", " << f.feature_distance / diagonal << " from the feature edge at " << positions(m, {f.nearest_feature_edge[0]});
+  }
+  out << " (distances relative to the diagonal)";
+  return out.str();
+}
+
 // why the map has flipped cells, in words a user can act on: lines that pin cells flat
 // (which no size or repair cures), a continuous map that already folds (the field is not
 // meshable there), or a rounding the repairs could not mend
-inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mesh& m, bool repair_when_pinned)
+inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mesh& m, const Singularity_graph& g,
+                                       bool repair_when_pinned)
 {
   const std::string flipped = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding";
   const std::string tied =
@@ -70,7 +103,7 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
            "pass through them, which reach the surface at " + std::to_string(mi.pinning_line_ends.size()) +
            " vertices with their axis tangent to it (crease vertices or smooth vertices without angle defect), "
            "e.g. at " + positions(m, mi.pinning_line_ends) + ", and so lie in a boundary plane in parameter space" +
-           tied + "; hexmesh writes the map to PREFIX.map.vtk";
+           tied + fold_sites(mi, m, g) + "; hexmesh writes the map to PREFIX.map.vtk";
   if(mi.flipped_cells_untangled > 0)
     return flipped + "; the continuous map (integers free) already folds (" +
            std::to_string(mi.flipped_cells_continuous) + " flipped cells, " +
@@ -78,7 +111,7 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
            (mi.pinned_cells > 0 ? ", " + std::to_string(mi.pinned_cells) + " cells pinned flat by the constraints"
                                 : std::string()) +
            "): the frame field's singular lines are not meshable there, whatever the rounding" + tied +
-           "; hexmesh writes the map to PREFIX.map.vtk";
+           fold_sites(mi, m, g) + "; hexmesh writes the map to PREFIX.map.vtk";
   return flipped + ", stiffening and untangling (" +
          (mi.pinned_cells > 0 ? std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints; "
                               : std::string()) +
@@ -345,7 +378,7 @@ struct Pipeline_run
                          mi.free_variables, mi.rounding_steps, mi.seconds};
     internal::report_map(rep, mi, mo.hex_edge_length);
     if(mi.flipped_cells > 0)
-      throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, mo.repair_when_pinned));
+      throw Error(MAP_FAILED, "integer-grid map: " + internal::map_failure_message(mi, r.tets, r.singularities_after, mo.repair_when_pinned));
     finish_stage(STAGE_MAP, timer.time(),
                  std::to_string(mi.free_variables) + " unknowns (" + std::to_string(mi.integer_variables) +
                    " integer), " + std::to_string(mi.cut_facets) + " cut facets in " +

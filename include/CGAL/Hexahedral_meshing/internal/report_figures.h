@@ -116,6 +116,8 @@ inline Report_figures figures_of(const Map_info& mi)
           {"map_untangled_min_det", mi.untangled_min_det},
           {"map_continuous_untangling_iterations", double(mi.continuous_untangling_iterations)},
           {"map_continuous_untangling_seconds", mi.seconds_continuous_untangling},
+          {"map_fold_clusters_listed", double(mi.folds.size())},
+          {"map_largest_fold_cells", mi.folds.empty() ? 0. : double(mi.folds.front().cells)},
           {"map_pinned_cells", double(mi.pinned_cells)},
           {"map_pinning_lines", double(mi.pinning_lines)},
           {"map_tied_lines", double(mi.tied_lines)},
