@@ -9,6 +9,7 @@
 #include <CGAL/Hexahedral_meshing/hex_extraction.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
 #include <CGAL/Hexahedral_meshing/post_processing.h>
+#include <CGAL/Hexahedral_meshing/local_refinement.h>
 
 #include "test_support.h"
 
@@ -333,8 +334,38 @@ static void test_one_call()
             << "degenerate tet: " << bad.errors.front() << std::endl;
 }
 
+// The ridge's crease marked as two-hex, but with frames that do not cross it with two hexes
+// (a field computed without the rule, given as the user's): the pipeline refuses to map it,
+// naming the crease, instead of mapping a flat crease as a one-hex one
+static void test_two_hex_check()
+{
+  HM::Tetrahedral_mesh marked = HM::tetrahedralize(HM::make_ridge_surface(), HM::parameters::tet_size(0.04));
+  HM::refine_boundary_cells(marked);
+  HM::Tetrahedral_mesh plain = marked;
+  HM::compute_frame_field(marked);
+  HM_CHECK(!marked.two_hex_feature_edges.empty());
+  HM::Frame_field_options off;
+  off.two_hex_flat_chains = false;
+  HM::compute_frame_field(plain, off);
+  HM::Tetrahedral_mesh given = marked;
+  given.frames = plain.frames;
+  HM::Pipeline_options o;
+  o.use_input_frames = true;
+  o.stop_after = HM::STAGE_CORRECTION;
+  const HM::Pipeline_result r = HM::run_pipeline(given, o);
+  const bool refused = r.code == HM::CORRECTION_FAILED && !r.report.errors.empty() &&
+                       r.report.errors.front().find("flat creases") != std::string::npos;
+  hm_test::report(refused, "a flat crease left singular is refused", __FILE__, __LINE__,
+                  r.report.errors.empty() ? std::string("no error") : r.report.errors.front());
+  // with the field that crosses it with two hexes, the same run passes the correction
+  HM::Tetrahedral_mesh own = marked;
+  const HM::Pipeline_result ok = HM::run_pipeline(own, o);
+  HM_CHECK_EQ(int(ok.code), int(HM::SUCCESS));
+}
+
 int main()
 {
+  test_two_hex_check();
   test_one_call();
   test_thin_plate();
   check_curved("shape:torus", 0.03, 0);

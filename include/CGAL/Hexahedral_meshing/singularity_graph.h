@@ -157,6 +157,9 @@ struct Curve_hex_counts
   std::size_t one = 0, two = 0, three = 0;
   /// curves whose edges have different counts
   std::size_t mixed = 0;
+  /// edges of `Tetrahedral_mesh::two_hex_feature_edges` that are singular (the field was
+  /// to cross them with two hexes)
+  std::size_t two_hex_singular = 0;
 };
 
 /// \ingroup PkgHexahedralMeshingRef

@@ -313,7 +313,18 @@ struct Pipeline_run
   rep.tet_vertices = long(r.tets.number_of_vertices());
   internal::add_figures(rep, internal::figures_of(corr));
   rep.details.emplace_back("crease_ends_after_correction", double(r.singularities_after.crease_ends.size()));
-  internal::add_figures(rep, internal::figures_of(curve_hex_counts(r.tets, r.singularities_after), true));
+  const Curve_hex_counts curves = curve_hex_counts(r.tets, r.singularities_after);
+  internal::add_figures(rep, internal::figures_of(curves, true));
+  // the flat creases the field crosses with two hexes must be so when the map starts
+  if(curves.two_hex_singular > 0)
+  {
+    std::vector<int> where;
+    for(const Singular_edge& e : r.singularities_after.edges)
+      if(e.surface && r.tets.is_two_hex_feature_edge(e.vertices[0], e.vertices[1])) where.push_back(e.vertices[0]);
+    throw Error(CORRECTION_FAILED, "correction failed: " + std::to_string(curves.two_hex_singular) +
+                                     " edges of flat creases (to be crossed by two hexes) are singular, e.g. at " +
+                                     internal::positions(r.tets, where));
+  }
   finish_stage(STAGE_CORRECTION, t_corr,
                std::to_string(corr.zigzag_removals) + " zigzag removals, " + std::to_string(corr.compound_splits) +
                  " compound splits, " + std::to_string(corr.line_lifts) + " line lifts, " + std::to_string(corr.line_drops) + " line drops (+" +

@@ -77,11 +77,13 @@ inline Report_figures figures_of(const Curve_hex_counts& c, bool after_correctio
     return {{"feature_curves_one_hex_after_correction", double(c.one)},
             {"feature_curves_two_hexes_after_correction", double(c.two)},
             {"feature_curves_three_hexes_after_correction", double(c.three)},
-            {"feature_curves_switching_after_correction", double(c.mixed)}};
+            {"feature_curves_switching_after_correction", double(c.mixed)},
+            {"two_hex_edges_singular_after_correction", double(c.two_hex_singular)}};
   return {{"feature_curves_one_hex", double(c.one)},
           {"feature_curves_two_hexes", double(c.two)},
           {"feature_curves_three_hexes", double(c.three)},
-          {"feature_curves_switching", double(c.mixed)}};
+          {"feature_curves_switching", double(c.mixed)},
+          {"two_hex_edges_singular", double(c.two_hex_singular)}};
 }
 
 inline Report_figures figures_of(const Correction_info& c)

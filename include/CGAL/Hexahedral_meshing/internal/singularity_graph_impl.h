@@ -1033,16 +1033,20 @@ CGAL_HM_INLINE Curve_hex_counts curve_hex_counts(const Tetrahedral_mesh& m, cons
   std::size_t number = 0;
   const std::vector<int> curve = feature_edge_curves(m, &number);
   std::vector<int> count(number, 0); // 0 none yet, -2 mixed
+  std::size_t two_hex_singular = 0;
   for(std::size_t e = 0; e < curve.size(); ++e)
   {
     const auto it = hexes.find(m.feature_edges[e]);
     const int k = it == hexes.end() ? 2 : it->second;
+    if(it != hexes.end() && m.is_two_hex_feature_edge(m.feature_edges[e][0], m.feature_edges[e][1]))
+      ++two_hex_singular;
     int& c = count[curve[e]];
     if(c == 0) c = k;
     else if(c != k) c = -2;
   }
   Curve_hex_counts r;
   r.curves = number;
+  r.two_hex_singular = two_hex_singular;
   for(int c : count)
   {
     if(c == 1) ++r.one;
