@@ -9,6 +9,7 @@
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
 #include <CGAL/Hexahedral_meshing/IO/frame_field_io.h>
 #include <CGAL/Hexahedral_meshing/IO/singularity_graph_io.h>
+#include <CGAL/Hexahedral_meshing/IO/tet_io.h>
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/local_refinement.h>
 #include "analytic_shapes.h"
@@ -17,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <random>
@@ -459,6 +461,27 @@ static void test_flat_crease()
   }
   HM_CHECK(ridge_cells > 0);
   HM_CHECK_EQ(off, std::size_t(0));
+  // the Medit file gives the two-hex edges reference 2, the other feature edges 1
+  {
+    const std::string file = "test_flat_crease.tets.mesh";
+    HM::IO::write_tetrahedral_mesh(file, m);
+    std::ifstream in(file);
+    std::string word;
+    while(in >> word && word != "Edges") {}
+    std::size_t count = 0, twos = 0, bad = 0;
+    in >> count;
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      int a, b, ref;
+      in >> a >> b >> ref;
+      twos += ref == 2;
+      bad += (ref == 2) != m.is_two_hex_feature_edge(a - 1, b - 1);
+    }
+    HM_CHECK_EQ(count, m.feature_edges.size());
+    HM_CHECK_EQ(twos, m.two_hex_feature_edges.size());
+    HM_CHECK_EQ(bad, std::size_t(0));
+    std::remove(file.c_str());
+  }
   // the ridge's curve is the mesh's only one crossed by two hexes; off, nothing is marked
   HM::Tetrahedral_mesh plain = mesh_of(HM::make_ridge_surface(26., 16.), 0.04);
   HM::Frame_field_options o;

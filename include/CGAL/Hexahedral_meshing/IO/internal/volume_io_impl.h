@@ -563,7 +563,13 @@ CGAL_HM_INLINE void write_tetrahedral_mesh(const std::string& filename, const Te
       out += "Edges\n";
       append_number(out, (long long)(m.feature_edges.size()));
       out += '\n';
-      for(const auto& fe : m.feature_edges) { append_indices(out, fe, 1); out += " 1\n"; }
+      // reference 2: a flat crease the field crosses with two hexes (readers redetect the
+      // features and the field recomputes the marking; the number is for viewers and scripts)
+      for(const auto& fe : m.feature_edges)
+      {
+        append_indices(out, fe, 1);
+        out += m.is_two_hex_feature_edge(fe[0], fe[1]) ? " 2\n" : " 1\n";
+      }
     }
     if(!m.feature_corners.empty())
     {
