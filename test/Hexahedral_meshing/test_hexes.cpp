@@ -14,6 +14,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -223,6 +224,7 @@ static void test_thin_plate()
   HM::Pipeline_options o;
   o.map.hex_sizes_from_shape = true;
   const HM::Pipeline_result r = run_file(path, o);
+  std::remove(path.c_str());
   HM_CHECK_EQ(int(r.code), int(HM::SUCCESS));
   HM_CHECK(r.report.valid);
   HM_CHECK(HM::check_hex_mesh(r.hexes).valid);
