@@ -416,6 +416,8 @@ static void test_user_frames()
   std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   HM_CHECK(all.find("SCALARS stage int 1") != std::string::npos);
   HM_CHECK(all.find("CELLS " + std::to_string(2 * (g.edges.size() + g.boundary_vertices.size()))) != std::string::npos);
+  in.close();
+  for(const char* f : {"frames_tmp.txt", "frames_bad.txt", "graph_tmp.vtk"}) std::remove(f);
 }
 
 // a flat crease whose angle crosses 135 degrees along it is crossed by two hexes along its
