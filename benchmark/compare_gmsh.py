@@ -151,30 +151,8 @@ def fmt(x, d=3):
     return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else ("%.*f" % (d, x))
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
-    ap.add_argument("--results", default=os.path.join(ROOT, "benchmark", "RESULTS.md"))
-    ap.add_argument("--figures", default=os.path.join(ROOT, "doc", "Hexahedral_meshing", "fig"))
-    ap.add_argument("--work", default=None, help="keep the meshes here (default: a temporary directory)")
-    ap.add_argument("--quick", action="store_true", help="cube and cylinder only, two sizes (a smoke run)")
-    a = ap.parse_args()
-    hexmesh = os.path.join(a.build, "bin", "hexmesh")
-    hexquality = os.path.join(a.build, "bin", "hexquality")
-    gmsh = shutil.which("gmsh")
-    for exe, name in ((hexmesh, "hexmesh"), (hexquality, "hexquality")):
-        if not os.access(exe, os.X_OK):
-            sys.exit("compare_gmsh: %s not found at %s (build first: scripts/test.sh)" % (name, exe))
-    if not gmsh:
-        sys.exit("compare_gmsh: gmsh not found (apt-get install gmsh)")
-    gmsh_version = subprocess.run([gmsh, "--version"], capture_output=True, text=True)
-    gmsh_version = (gmsh_version.stdout + gmsh_version.stderr).strip().splitlines()[-1]
-    work = a.work or os.path.join("/tmp", "compare_gmsh_%d" % os.getpid())
-    os.makedirs(work, exist_ok=True)
-    os.makedirs(a.figures, exist_ok=True)
-    models = [m for m in MODELS if not a.quick or m[0] in ("cube", "cylinder")]
-
-    # ---- 1. the same tet mesh, two tools
+def compare_tools(models, work, hexmesh, hexquality, gmsh):
+    """1. the same tet mesh, two tools: a row per model and tool, and the scaled Jacobians of both"""
     rows, histograms = [], {}
     for name, model, extra in models:
         pre = os.path.join(work, name)
@@ -211,9 +189,11 @@ def main():
         rows.append(row)
         print("  " + "; ".join("%s %s" % (r["tool"], r.get("hexes", r["note"])) for r in rows if r["model"] == name),
               flush=True)
+    return rows, histograms
 
-    # ---- 2. time per stage at three tet sizes per model
-    sizes = [0.04, 0.03] if a.quick else [0.04, 0.03, 0.02]
+
+def stage_timing(models, sizes, work, hexmesh):
+    """2. time per stage at three tet sizes per model"""
     timing = []
     for name, model, extra in models:
         for s in sizes:
@@ -223,49 +203,56 @@ def main():
             timing.append(dict(model=name, size=s, tets=rep["tets"], stages=stage_seconds(rep), total=secs,
                                mib=mib, note=failure(rep), hexes=rep["hexes"]))
             print("%s %g: %d tets, %.1f s, %s" % (name, s, rep["tets"], secs, failure(rep) or "valid"), flush=True)
+    return timing
 
-    # ---- 3. fandisk: time and memory of every stage at three sizes
+
+def fandisk_scaling(work, hexmesh):
+    """3. fandisk: time and memory of every stage at three sizes"""
     scaling = []
-    if not a.quick:
-        for s in (0.03, 0.015, 0.01):
-            pre = os.path.join(work, "fandisk_scaling_%g" % s)
-            code, secs, mib, _ = run_timed([hexmesh, MODELS[5][1], "-o", pre, "--tet-size", str(s), "--quiet"], work)
-            rep = load(pre + ".report.json")
-            d = rep["details"]
-            mem = {}
-            for st in STAGES:
-                key = "peak_memory_mb_after_" + st
-                if key in d:
-                    mem[st] = d[key]
-                elif st in stage_seconds(rep) and "peak_memory_mb" in d:
-                    mem[st] = d["peak_memory_mb"]  # the stage that failed: the run's peak
-            scaling.append(dict(size=s, tets=rep["tets"], stages=stage_seconds(rep), mem=mem, total=secs, mib=mib,
-                                note=failure(rep), details=d))
-            print("fandisk scaling %g: %d tets, %.1f s, %.0f MiB" % (s, rep["tets"], secs, mib), flush=True)
+    for s in (0.03, 0.015, 0.01):
+        pre = os.path.join(work, "fandisk_scaling_%g" % s)
+        code, secs, mib, _ = run_timed([hexmesh, MODELS[5][1], "-o", pre, "--tet-size", str(s), "--quiet"], work)
+        rep = load(pre + ".report.json")
+        d = rep["details"]
+        mem = {}
+        for st in STAGES:
+            key = "peak_memory_mb_after_" + st
+            if key in d:
+                mem[st] = d[key]
+            elif st in stage_seconds(rep) and "peak_memory_mb" in d:
+                mem[st] = d["peak_memory_mb"]  # the stage that failed: the run's peak
+        scaling.append(dict(size=s, tets=rep["tets"], stages=stage_seconds(rep), mem=mem, total=secs, mib=mib,
+                            note=failure(rep), details=d))
+        print("fandisk scaling %g: %d tets, %.1f s, %.0f MiB" % (s, rep["tets"], secs, mib), flush=True)
+    return scaling
 
-    # ---- 4. beside the paper's Table 2: its tet counts, the default hex size and a finer one
+
+def paper_runs(work, hexmesh, hexquality):
+    """4. beside the paper's Table 2: its tet counts, the default hex size and a finer one"""
     paper_rows = []
-    if not a.quick:
-        for name, model, extra, tet_size, paper in PAPER_RUNS:
-            for hex_size in ([0.05] + [h for h in PAPER_FINE.get(name, [])]):
-                pre = os.path.join(work, "paper_%s_%g" % (name, hex_size))
-                code, secs, mib, _ = run_timed([hexmesh, model, "-o", pre, "--tet-size", str(tet_size),
-                                                "--hex-size", str(hex_size), "--quiet"] + extra, work)
-                rep = load(pre + ".report.json")
-                row = dict(model=name, tet_size=tet_size, hex_size=hex_size, tets=rep["tets"], total=secs, mib=mib,
-                           stages=stage_seconds(rep), note=failure(rep), paper=paper)
-                if code == 0:
-                    row.update(q=quality(hexquality, pre + ".hex.vtk"), hausdorff=rep["quality"]["hausdorff_rel"])
-                paper_rows.append(row)
-                print("paper %s hex %g: %d tets, %.1f s, %s" % (name, hex_size, rep["tets"], secs,
-                                                                row["note"] or "valid"), flush=True)
+    for name, model, extra, tet_size, paper in PAPER_RUNS:
+        for hex_size in ([0.05] + [h for h in PAPER_FINE.get(name, [])]):
+            pre = os.path.join(work, "paper_%s_%g" % (name, hex_size))
+            code, secs, mib, _ = run_timed([hexmesh, model, "-o", pre, "--tet-size", str(tet_size),
+                                            "--hex-size", str(hex_size), "--quiet"] + extra, work)
+            rep = load(pre + ".report.json")
+            row = dict(model=name, tet_size=tet_size, hex_size=hex_size, tets=rep["tets"], total=secs, mib=mib,
+                       stages=stage_seconds(rep), note=failure(rep), paper=paper)
+            if code == 0:
+                row.update(q=quality(hexquality, pre + ".hex.vtk"), hausdorff=rep["quality"]["hausdorff_rel"])
+            paper_rows.append(row)
+            print("paper %s hex %g: %d tets, %.1f s, %s" % (name, hex_size, rep["tets"], secs,
+                                                            row["note"] or "valid"), flush=True)
+    return paper_rows
 
-    # ---- plots
+
+def make_plots(histograms, timing, models, figures):
+    """the scaled Jacobian histograms and the time per stage; returns the models with both histograms"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     both = [m for m in histograms if "ours" in histograms[m] and "gmsh" in histograms[m]]
-    hist_png = os.path.join(a.figures, "sj_histograms.png")
+    hist_png = os.path.join(figures, "sj_histograms.png")
     if both:
         fig, axes = plt.subplots(1, len(both), figsize=(4.2 * len(both), 3.2), squeeze=False)
         for ax, m in zip(axes[0], both):
@@ -280,7 +267,7 @@ def main():
         fig.tight_layout()
         fig.savefig(hist_png, dpi=110)
         plt.close(fig)
-    times_png = os.path.join(a.figures, "stage_times.png")
+    times_png = os.path.join(figures, "stage_times.png")
     fig, axes = plt.subplots(2, 3, figsize=(12, 7))
     for ax, st in zip(axes.flat, STAGES):
         for name, _, _ in models:
@@ -296,8 +283,11 @@ def main():
     fig.tight_layout()
     fig.savefig(times_png, dpi=100)
     plt.close(fig)
+    return both
 
-    # ---- RESULTS.md
+
+def tools_section(rows, both, gmsh_version):
+    """RESULTS.md: the header and section 1"""
     today = datetime.date.today().isoformat()
     L = []
     L.append("# Results: Hexahedral_meshing beside Gmsh\n")
@@ -365,6 +355,12 @@ def main():
              "meshes measured (the test suite compares them hex by hex).\n" % (gap, len(measured)))
     if both:
         L.append("![scaled Jacobian histograms](../doc/Hexahedral_meshing/fig/sj_histograms.png)\n")
+    return L
+
+
+def timing_section(timing, sizes):
+    """RESULTS.md: section 2"""
+    L = []
     L.append("## 2. Time per stage against the number of tets\n")
     L.append("`hexmesh MODEL --tet-size S` for S = %s; seconds per stage (the map's time is counted "
              "when it fails too); total is the process's wall-clock time.\n" % ", ".join(str(s) for s in sizes))
@@ -375,6 +371,12 @@ def main():
             t["model"], t["size"], t["tets"], " | ".join(fmt(t["stages"].get(st), 2) for st in STAGES), t["total"],
             t["mib"], t["note"] or "%d hexes, valid" % t["hexes"]))
     L.append("\n![time per stage](../doc/Hexahedral_meshing/fig/stage_times.png)\n")
+    return L
+
+
+def scaling_section(scaling):
+    """RESULTS.md: section 3 (empty without the scaling runs)"""
+    L = []
     if scaling:
         L.append("## 3. Scaling on fandisk\n")
         L.append("`hexmesh data/fandisk.off --tet-size S` for S = 0.03, 0.015, 0.01.  Memory: the process's peak "
@@ -404,6 +406,12 @@ def main():
                      big["tets"], d.get("field_linear_seconds", 0), d.get("field_smoothing_seconds", 0),
                      d.get("correction_fix_seconds", 0), d.get("correction_resmoothing_seconds", 0),
                      d.get("map_factor_seconds", 0), d.get("map_rounding_seconds", 0)))
+    return L
+
+
+def paper_section(paper_rows):
+    """RESULTS.md: section 4 (empty without the paper runs)"""
+    L = []
     if paper_rows:
         L.append("## 4. Beside the paper (Jiang et al. 2014, Table 2)\n")
         L.append("`hexmesh MODEL --tet-size S --hex-size H` with S chosen for the paper's tet counts (torus ~30k, "
@@ -441,6 +449,40 @@ def main():
             "%s %.0fx%s" % (r["model"], 60 * r["paper"]["map_min"] / r["stages"]["map"],
                             "" if r.get("q") else " (failed)") for r in seen))
         L.append("")
+    return L
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--results", default=os.path.join(ROOT, "benchmark", "RESULTS.md"))
+    ap.add_argument("--figures", default=os.path.join(ROOT, "doc", "Hexahedral_meshing", "fig"))
+    ap.add_argument("--work", default=None, help="keep the meshes here (default: a temporary directory)")
+    ap.add_argument("--quick", action="store_true", help="cube and cylinder only, two sizes (a smoke run)")
+    a = ap.parse_args()
+    hexmesh = os.path.join(a.build, "bin", "hexmesh")
+    hexquality = os.path.join(a.build, "bin", "hexquality")
+    gmsh = shutil.which("gmsh")
+    for exe, name in ((hexmesh, "hexmesh"), (hexquality, "hexquality")):
+        if not os.access(exe, os.X_OK):
+            sys.exit("compare_gmsh: %s not found at %s (build first: scripts/test.sh)" % (name, exe))
+    if not gmsh:
+        sys.exit("compare_gmsh: gmsh not found (apt-get install gmsh)")
+    gmsh_version = subprocess.run([gmsh, "--version"], capture_output=True, text=True)
+    gmsh_version = (gmsh_version.stdout + gmsh_version.stderr).strip().splitlines()[-1]
+    work = a.work or os.path.join("/tmp", "compare_gmsh_%d" % os.getpid())
+    os.makedirs(work, exist_ok=True)
+    os.makedirs(a.figures, exist_ok=True)
+    models = [m for m in MODELS if not a.quick or m[0] in ("cube", "cylinder")]
+
+    rows, histograms = compare_tools(models, work, hexmesh, hexquality, gmsh)
+    sizes = [0.04, 0.03] if a.quick else [0.04, 0.03, 0.02]
+    timing = stage_timing(models, sizes, work, hexmesh)
+    scaling = [] if a.quick else fandisk_scaling(work, hexmesh)
+    paper_rows = [] if a.quick else paper_runs(work, hexmesh, hexquality)
+    both = make_plots(histograms, timing, models, a.figures)
+    L = tools_section(rows, both, gmsh_version) + timing_section(timing, sizes) + scaling_section(scaling) + \
+        paper_section(paper_rows)
     # the corpus section is benchmark/corpus.py's: kept as it is
     corpus = ""
     if os.path.exists(a.results):
