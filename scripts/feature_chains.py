@@ -13,32 +13,14 @@ Usage: python3 scripts/feature_chains.py PREFIX [--all]   (needs python3-vtk9 an
 import argparse
 
 import numpy as np
-import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-
-def read_medit(path):
-    """Vertices, boundary triangles, feature edges and their references (0-based)."""
-    lines = open(path).read().split("\n")
-
-    def block(name, k):
-        if name not in lines:
-            return np.zeros((0, k))
-        i = lines.index(name)
-        n = int(lines[i + 1])
-        return np.array([[float(x) for x in l.split()[:k]] for l in lines[i + 2:i + 2 + n]]).reshape(-1, k)
-
-    edges = block("Edges", 3).astype(int)
-    return block("Vertices", 3), block("Triangles", 3).astype(int) - 1, edges[:, :2] - 1, edges[:, 2]
+from flipped_clusters import read_medit, read_vtk  # scripts/ is on the path when run as a script
 
 
 def singular_edges(path):
     """{stage: {frozenset of two rounded points: (surface, valence)}}"""
-    r = vtk.vtkUnstructuredGridReader()
-    r.SetFileName(path)
-    r.ReadAllScalarsOn()
-    r.Update()
-    g = r.GetOutput()
+    g = read_vtk(path)
     cd = g.GetCellData()
     arrays = {cd.GetArrayName(i): vtk_to_numpy(cd.GetArray(i)) for i in range(cd.GetNumberOfArrays())}
     P = vtk_to_numpy(g.GetPoints().GetData())
@@ -57,7 +39,7 @@ def main():
     ap.add_argument("prefix")
     ap.add_argument("--all", action="store_true")
     a = ap.parse_args()
-    V, T, E, ref = read_medit(a.prefix + ".tets.mesh")
+    V, T, E, ref = read_medit(a.prefix + ".tets.mesh", edge_references=True)
     sing = singular_edges(a.prefix + ".singularities.vtk")
     normals = {}
     for t in T:

@@ -25,8 +25,9 @@ def read_vtk(path):
     return r.GetOutput()
 
 
-def read_medit(path):
-    """Vertices, boundary triangles and feature edges of a Medit .mesh file (0-based)."""
+def read_medit(path, edge_references=False):
+    """Vertices, boundary triangles and feature edges of a Medit .mesh file (0-based), and
+    the edges' references if asked (2: a flat crease crossed by two hexes)."""
     lines = open(path).read().split("\n")
 
     def block(name, k):
@@ -36,7 +37,9 @@ def read_medit(path):
         n = int(lines[i + 1])
         return np.array([[float(x) for x in l.split()[:k]] for l in lines[i + 2:i + 2 + n]]).reshape(-1, k)
 
-    return (block("Vertices", 3), block("Triangles", 3).astype(int) - 1, block("Edges", 2).astype(int) - 1)
+    edges = block("Edges", 3).astype(int)
+    out = (block("Vertices", 3), block("Triangles", 3).astype(int) - 1, edges[:, :2] - 1)
+    return out + (edges[:, 2],) if edge_references else out
 
 
 def crease_switches(V, T, E):

@@ -484,17 +484,20 @@ static void test_flat_crease()
     HM_CHECK_EQ(bad, std::size_t(0));
     std::remove(file.c_str());
   }
-  // the ridge's curve is the mesh's only one crossed by two hexes; off, nothing is marked
+  // off, nothing is marked, and the closest frames switch along this ridge: the geometry is
+  // one the rule must change, or the checks above would prove nothing
   HM::Tetrahedral_mesh plain = mesh_of(HM::make_ridge_surface(26., 16.), 0.04);
   HM::Frame_field_options o;
   o.two_hex_flat_chains = false;
   HM::compute_frame_field(plain, o);
   HM::compute_matchings(plain);
   HM_CHECK(plain.two_hex_feature_edges.empty());
+  const std::size_t plain_switching = HM::curve_hex_counts(plain, HM::compute_singularity_graph(plain)).mixed;
+  HM_CHECK(plain_switching > 0);
   const HM::Curve_hex_counts k = HM::curve_hex_counts(m, g);
   std::cout << "ridge: " << m.cells.size() << " tets, " << info.two_hex_feature_edges << " two-hex edges, curves "
             << k.one << " / " << k.two << " / " << k.three << " / " << k.mixed << "; without the rule "
-            << HM::curve_hex_counts(plain, HM::compute_singularity_graph(plain)).mixed << " switching" << std::endl;
+            << plain_switching << " switching" << std::endl;
 }
 
 int main()

@@ -61,12 +61,13 @@ public:
   /// parameter axis is then `matchings[c][i]` applied to its normal axis (see
   /// `parameter_normal_axis()`), and it enters the types of the facet's surface edges.
   std::vector<std::array<Matching, 4> > matchings;
-  /// per boundary facet, the frame axis along its outward normal (the manual's "Conventions"):
+  /// per boundary facet, the frame axis along its outward normal (the manual's "Conventions";
+  /// near a two-hex feature edge, along the blend of that normal and the edge's bisector):
   /// `2 * k + (sign < 0)` for axis k of `frames[c]`; -1 on interior facets
   std::vector<std::array<std::int8_t, 4> > normal_axes;
 
-  /// the normal axis k of boundary facet i of c and its sign (+1 or -1): the frame axis
-  /// closest to the outward normal
+  /// the normal axis k of boundary facet i of c and its sign (+1 or -1), as `normal_axes`
+  /// records it
   std::pair<int, int> normal_axis(int c, int i) const
   {
     const int code = normal_axes[c][i];
@@ -270,6 +271,13 @@ struct Boundary_normal_targets
 };
 // the targets of `m` (empty without two-hex feature edges).  The adjacency must be built
 CGAL_HM_INLINE Boundary_normal_targets boundary_normal_targets(const Tetrahedral_mesh& m);
+
+// the chains of feature edges: per edge of `feature_edges` the index of its chain, the edges
+// joined at every vertex with exactly two of them (at a feature corner too if
+// `through_corners`), the chains numbered in the order of their first edge; their number
+// in `*chains` if given
+CGAL_HM_INLINE std::vector<int> feature_edge_chains(const Tetrahedral_mesh& m, bool through_corners,
+                                                    std::size_t* chains = nullptr);
 } // namespace internal
 
 /// \ingroup PkgHexahedralMeshingRef

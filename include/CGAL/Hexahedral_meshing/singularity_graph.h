@@ -35,7 +35,9 @@ struct Matching_info
 /// \ingroup PkgHexahedralMeshingRef
 /// computes the matching `R_st = argmin_R ||F_t - F_s R||` of every interior facet (stored
 /// on both sides, mutually inverse) and the normal axis of every boundary facet (the frame
-/// axis closest to its outward normal), from `mesh.frames`.
+/// axis closest to its outward normal, or near a two-hex feature edge to the blend of that
+/// normal and the edge's bisector, `Tetrahedral_mesh::two_hex_feature_edges`), from
+/// `mesh.frames`.
 CGAL_HM_INLINE Matching_info compute_matchings(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef

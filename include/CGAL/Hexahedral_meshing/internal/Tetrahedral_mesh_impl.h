@@ -702,6 +702,37 @@ CGAL_HM_INLINE Boundary_normal_targets boundary_normal_targets(const Tetrahedral
   }
   return t;
 }
+
+CGAL_HM_INLINE std::vector<int> feature_edge_chains(const Tetrahedral_mesh& m, bool through_corners, std::size_t* chains)
+{
+  const std::size_t n = m.feature_edges.size();
+  std::map<int, std::vector<int> > at; // the feature edges at every vertex
+  for(std::size_t e = 0; e < n; ++e)
+    for(int v : m.feature_edges[e]) at[v].push_back(int(e));
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int e) {
+    while(parent[e] != e) e = parent[e] = parent[parent[e]];
+    return e;
+  };
+  for(const auto& va : at)
+    if(va.second.size() == 2 && (through_corners || !m.is_feature_corner(va.first)))
+    {
+      const int a = find(va.second[0]), b = find(va.second[1]);
+      parent[(std::max)(a, b)] = (std::min)(a, b);
+    }
+  std::vector<int> chain(n, -1);
+  std::map<int, int> number;
+  for(std::size_t e = 0; e < n; ++e)
+  {
+    const int root = find(int(e));
+    auto it = number.find(root);
+    if(it == number.end()) it = number.emplace(root, int(number.size())).first;
+    chain[e] = it->second;
+  }
+  if(chains) *chains = number.size();
+  return chain;
+}
 } // namespace internal
 
 CGAL_HM_INLINE Triangle_soup boundary_surface(const Tetrahedral_mesh& m)

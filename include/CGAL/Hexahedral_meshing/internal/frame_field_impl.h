@@ -18,9 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
-#include <numeric>
 #include <sstream>
 
 namespace CGAL {
@@ -178,10 +176,10 @@ struct Frame_constraints
 };
 
 // the normals of the two patches at every feature edge
-inline std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_edge_normals(const Tetrahedral_mesh& m,
-                                                                                      const Frame_geometry& g)
+typedef std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > Feature_normals;
+inline Feature_normals feature_edge_normals(const Tetrahedral_mesh& m, const Frame_geometry& g)
 {
-  std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_normals;
+  Feature_normals feature_normals;
   for(std::size_t c = 0; c < m.cells.size(); ++c)
     for(int i = 0; i < 4; ++i)
       if(m.neighbors[c][i] < 0)
@@ -200,55 +198,38 @@ inline std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_edge_
 // `Frame_field_options::two_hex_flat_chains`): the chains are unions of feature edges
 // through the vertices with exactly two of them (corners included, so that a hard part and
 // a soft part of one chain do not meet: that junction would be a crease end)
-inline std::size_t mark_two_hex_chains(Tetrahedral_mesh& m, const Frame_geometry& g)
+inline std::size_t mark_two_hex_chains(Tetrahedral_mesh& m, const Feature_normals& normals)
 {
   const std::size_t n = m.feature_edges.size();
   m.two_hex_feature_edges.clear();
-  if(n == 0) return 0;
-  std::map<int, std::vector<int> > at;
-  for(std::size_t e = 0; e < n; ++e)
-    for(int v : m.feature_edges[e]) at[v].push_back(int(e));
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int e) { return parent[e] == e ? e : parent[e] = find(parent[e]); };
-  for(const auto& va : at)
-    if(va.second.size() == 2)
-    {
-      const int a = find(va.second[0]), b = find(va.second[1]);
-      parent[(std::max)(a, b)] = (std::min)(a, b);
-    }
+  std::size_t number = 0;
+  const std::vector<int> chain = feature_edge_chains(m, true, &number);
   // the angle between the two sides' normals, integrated along each chain
-  const std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > normals = feature_edge_normals(m, g);
-  std::vector<double> angle(n, 0), length(n, 0);
+  std::vector<double> angle(number, 0), length(number, 0);
   for(std::size_t e = 0; e < n; ++e)
   {
     const auto it = normals.find(m.feature_edges[e]);
     if(it == normals.end() || it->second.size() != 2) continue;
     const double l = (to_eigen(m.points[m.feature_edges[e][0]]) - to_eigen(m.points[m.feature_edges[e][1]])).norm();
-    const double a = std::acos((std::max)(-1., (std::min)(1., it->second[0].dot(it->second[1]))));
-    angle[find(int(e))] += l * a;
-    length[find(int(e))] += l;
+    angle[chain[e]] += l * std::acos((std::max)(-1., (std::min)(1., it->second[0].dot(it->second[1]))));
+    length[chain[e]] += l;
   }
-  std::size_t chains = 0;
+  std::vector<char> flat(number, 0);
+  for(std::size_t c = 0; c < number; ++c) flat[c] = length[c] > 0 && angle[c] / length[c] < 0.25 * CGAL_PI;
   for(std::size_t e = 0; e < n; ++e)
-  {
-    const int r = find(int(e));
-    if(!(length[r] > 0 && angle[r] / length[r] < 0.25 * CGAL_PI)) continue;
-    m.two_hex_feature_edges.push_back(m.feature_edges[e]);
-    if(r == int(e)) ++chains;
-  }
-  return chains; // feature_edges is sorted, so is the subset
+    if(flat[chain[e]]) m.two_hex_feature_edges.push_back(m.feature_edges[e]); // sorted, as feature_edges
+  return std::size_t(std::count(flat.begin(), flat.end(), char(1)));
 }
 
-inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_field_options& o)
+inline Frame_constraints frame_constraints(const Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_field_options& o,
+                                           const Feature_normals& normals)
 {
   const std::size_t n = m.cells.size();
   Frame_constraints k;
   k.kind.assign(n, FREE_FRAME);
   k.slot.assign(n, -1);
   k.lambda.assign(n, 0.);
-  std::map<std::array<int, 2>, std::vector<Eigen::Vector3d> > feature_normals;
-  if(o.align_to_features) feature_normals = feature_edge_normals(m, g);
+  Feature_normals feature_normals = normals;
   const Boundary_normal_targets targets = boundary_normal_targets(m);
   // a two-hex edge's frame: an axis along the bisector of its sides' normals
   for(std::size_t e = 0; e < m.two_hex_feature_edges.size(); ++e)
@@ -519,9 +500,11 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
   const Frame_geometry g(m);
   m.two_hex_feature_edges.clear();
-  if(o.align_to_features && o.two_hex_flat_chains) info.two_hex_chains = mark_two_hex_chains(m, g);
+  Feature_normals normals; // the normals of the two sides of every feature edge
+  if(o.align_to_features) normals = feature_edge_normals(m, g);
+  if(o.align_to_features && o.two_hex_flat_chains) info.two_hex_chains = mark_two_hex_chains(m, normals);
   info.two_hex_feature_edges = m.two_hex_feature_edges.size();
-  const Frame_constraints k = frame_constraints(m, g, o);
+  const Frame_constraints k = frame_constraints(m, g, o, normals);
   info.feature_cells = k.hard_frame.size();
   info.boundary_cells = k.circles.size();
   info.free_cells = n - k.hard_frame.size() - k.circles.size();

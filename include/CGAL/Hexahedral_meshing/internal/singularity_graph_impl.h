@@ -16,9 +16,7 @@
 #include <cstddef>
 #include <cmath>
 #include <limits>
-#include <functional>
 #include <map>
-#include <numeric>
 #include <unordered_map>
 
 namespace CGAL {
@@ -996,32 +994,7 @@ CGAL_HM_INLINE Singularity_graph compute_singularity_graph(const Tetrahedral_mes
 
 CGAL_HM_INLINE std::vector<int> feature_edge_curves(const Tetrahedral_mesh& m, std::size_t* number_of_curves)
 {
-  const std::size_t n = m.feature_edges.size();
-  // the feature edges at every vertex; two edges at a vertex that is no corner and has
-  // exactly those two are one curve
-  std::map<int, std::vector<int> > at;
-  for(std::size_t e = 0; e < n; ++e)
-    for(int v : m.feature_edges[e]) at[v].push_back(int(e));
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int e) { return parent[e] == e ? e : parent[e] = find(parent[e]); };
-  for(const auto& va : at)
-    if(va.second.size() == 2 && !m.is_feature_corner(va.first))
-    {
-      const int a = find(va.second[0]), b = find(va.second[1]);
-      parent[(std::max)(a, b)] = (std::min)(a, b);
-    }
-  std::vector<int> curve(n, -1);
-  std::map<int, int> number;
-  for(std::size_t e = 0; e < n; ++e)
-  {
-    const int root = find(int(e));
-    auto it = number.find(root);
-    if(it == number.end()) it = number.emplace(root, int(number.size())).first;
-    curve[e] = it->second;
-  }
-  if(number_of_curves) *number_of_curves = number.size();
-  return curve;
+  return internal::feature_edge_chains(m, false, number_of_curves);
 }
 
 CGAL_HM_INLINE Curve_hex_counts curve_hex_counts(const Tetrahedral_mesh& m, const Singularity_graph& g)
