@@ -141,6 +141,8 @@ def one(name, path, a, work, extra):
     row["crease_ends"] = detail(report, "crease_ends_after_correction")
     row["pinned"] = detail(report, "map_pinned_cells")
     row["flipped_continuous"] = detail(report, "map_flipped_cells_continuous")
+    volume, target = detail(report, "map_continuous_volume"), detail(report, "map_target_volume")
+    row["volume"] = 100. * volume / target if volume is not None and target else None
     row["flipped"] = report["map"]["flipped_cells"] if report and report.get("map") else None
     row["hexes"] = report.get("hexes") if report else None
     q = report.get("quality") if report else None
@@ -157,15 +159,15 @@ def one(name, path, a, work, extra):
 
 
 def table(rows):
-    L = ["| model | tets | feature edges | crease ends | pinned | flipped (continuous) | flipped (rounded) "
-         "| hexes | Verdict SJ min / mean | Hausdorff (1e-3 diag) | seconds | peak MiB | result |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    L = ["| model | tets | feature edges | crease ends | pinned | flipped (continuous) "
+         "| volume (continuous, %) | flipped (rounded) | hexes | Verdict SJ min / mean | Hausdorff (1e-3 diag) | seconds | peak MiB | result |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         v = r["verdict"]
-        L.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.1f | %.0f | %s |" % (
+        L.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.1f | %.0f | %s |" % (
             r["model"] + (" (`--repair`)" if r["repair"] else ""), fmt_int(r["tets"]), fmt_int(r["features"]),
             fmt_int(r["crease_ends"]), fmt_int(r["pinned"]), fmt_int(r["flipped_continuous"]),
-            fmt_int(r["flipped"]), fmt_int(r["hexes"]),
+            "%.0f" % r["volume"] if r["volume"] is not None else "-", fmt_int(r["flipped"]), fmt_int(r["hexes"]),
             "%.3f / %.3f" % v if v else "-",
             "%.2f" % (1e3 * r["hausdorff"]) if r["hausdorff"] is not None and v else "-",
             r["seconds"], r["mib"], r["result"].replace("|", "/")))
@@ -242,7 +244,9 @@ def main():
          "- machine: %s; `build/` (-O2, assertions on)" % machine(),
          "- pinned: cells the map's constraints make flat whatever the rounding; flipped: cells with negative "
          "orientation in parameter space (exact predicate), of the continuous map (integers free) and after "
-         "rounding; Verdict: VTK's vtkMeshQuality on the written hex mesh; peak MiB: the process's maximum "
+         "rounding; volume (continuous, %): the continuous map's signed parameter volume over the volume the "
+         "frames ask for (about 80% where the map only folds locally, near 0 where its constraints collapse it "
+         "as a whole); Verdict: VTK's vtkMeshQuality on the written hex mesh; peak MiB: the process's maximum "
          "resident size (VmHWM of hexmesh).", ""]
     L += table(rows)
     print("\n".join(L))

@@ -56,6 +56,9 @@ static void test_cube_affine()
     HM_CHECK_EQ(info.flipped_cells, 0L);
     HM_CHECK_EQ(info.degenerate_cells, 0L);
     HM_CHECK_NEAR(info.parameter_volume, double(n * n * n), 1e-9);
+    // the frames ask for n^3 hexes and the continuous map, exact here, has that volume
+    HM_CHECK_NEAR(info.target_volume, double(n * n * n), 1e-9);
+    HM_CHECK_NEAR(info.continuous_volume, double(n * n * n), 1e-9);
     HM_CHECK(info.energy < 1e-20);
     HM_CHECK(HM::check_integer_grid_map(m, g, map).valid());
     // f(x) = A_c Q^T x / h + t: the parameters of a cell are those of the aligned frame
@@ -313,7 +316,12 @@ static void test_synthetic_fields()
     }
     std::cout << "synthetic field " << field << ": " << g.edges.size() << " singular edges (valence " << valence
               << "), " << info.cut_facets << " cut facets, flipped " << flipped << " of " << m.cells.size()
-              << ", energy " << info.energy << std::endl;
+              << ", energy " << info.energy << ", continuous volume " << info.continuous_volume << " of "
+              << info.target_volume << std::endl;
+    // a field with a seamless map: the continuous map keeps most of the volume the frames ask
+    // for (the collapse measure is not set off by a meshable singular line)
+    HM_CHECK(info.target_volume > 0);
+    HM_CHECK(info.continuous_volume > 0.7 * info.target_volume);
     if(field < 2)
     {
       HM_CHECK(!g.edges.empty());

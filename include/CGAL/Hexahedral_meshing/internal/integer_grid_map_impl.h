@@ -100,6 +100,20 @@ inline void round_map(const Map_energy& E, const Integer_solutions& solutions, c
   }
 }
 
+// the signed parameter-space volume of corner parameters `par` and the frames' target
+// volume (both in hexes)
+inline void signed_volumes(const Map_energy& E, const Corner_parameters& par, double& volume, double& target)
+{
+  volume = target = 0;
+  for(int c = 0; c < E.cells(); ++c)
+  {
+    Eigen::Matrix<double, 3, 4> X;
+    for(int l = 0; l < 4; ++l) X.col(l) = par[c][l];
+    volume += (X * E.grads[c]).determinant() * std::abs(E.vols[c]);
+    target += E.targets[c].determinant() * std::abs(E.vols[c]);
+  }
+}
+
 // the map from the final corner parameters: transitions' translations read off them, and
 // the parameter-space volume
 inline void finish_map(const Tetrahedral_mesh& m, const Map_energy& E, Corner_parameters& par, Integer_grid_map& map,
@@ -199,6 +213,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   best.y.assign(y0.data(), y0.data() + X.free);
   info.energy_continuous = E.evaluate(best.y, best.par);
   count_map_orientation(best.par, info.flipped_cells_continuous, info.degenerate_cells_continuous, nullptr);
+  signed_volumes(E, best.par, info.continuous_volume, info.target_volume);
   info.flipped_cells_untangled = info.flipped_cells_continuous;
   info.degenerate_cells_untangled = info.degenerate_cells_continuous;
   if(options.untangle_continuous && repairs && info.flipped_cells_continuous > 0 && options.untangling_iterations > 0)

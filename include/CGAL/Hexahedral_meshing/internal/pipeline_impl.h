@@ -97,15 +97,27 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
     mi.tied_lines > 0 ? "; " + std::to_string(mi.tied_lines) + " interior singular lines lie in a boundary plane "
                         "whatever the solve, e.g. through " + positions(m, mi.tied_line_vertices)
                       : std::string();
+  std::string collapse;
+  if(mi.target_volume > 0 && mi.continuous_volume < 0.5 * mi.target_volume)
+  {
+    std::ostringstream out;
+    out.precision(3);
+    out << "; the continuous map collapses as a whole: its signed volume is " << mi.continuous_volume
+        << " hexes where the shape holds about " << mi.target_volume << " ("
+        << 100. * mi.continuous_volume / mi.target_volume
+        << "%), so its constraints (the singular lines' transverse coordinates, tied across the shape) "
+           "conflict, not only at a local fold";
+    collapse = out.str();
+  }
   if(mi.pinning_lines > 0 && !repair_when_pinned)
-    return flipped + "; " + std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints whatever "
+    return flipped + collapse + "; " + std::to_string(mi.pinned_cells) + " cells are pinned flat by the constraints whatever "
            "the rounding, so no repair was tried: " + std::to_string(mi.pinning_lines) + " interior singular lines "
            "pass through them, which reach the surface at " + std::to_string(mi.pinning_line_ends.size()) +
            " vertices with their axis tangent to it (crease vertices or smooth vertices without angle defect), "
            "e.g. at " + positions(m, mi.pinning_line_ends) + ", and so lie in a boundary plane in parameter space" +
            tied + fold_sites(mi, m, g) + "; hexmesh writes the map to PREFIX.map.vtk";
   if(mi.flipped_cells_untangled > 0)
-    return flipped + "; the continuous map (integers free) already folds (" +
+    return flipped + collapse + "; the continuous map (integers free) already folds (" +
            std::to_string(mi.flipped_cells_continuous) + " flipped cells, " +
            std::to_string(mi.flipped_cells_untangled) + " after untangling" +
            (mi.pinned_cells > 0 ? ", " + std::to_string(mi.pinned_cells) + " cells pinned flat by the constraints"
