@@ -25,6 +25,8 @@
 
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <sys/stat.h>
@@ -44,6 +46,38 @@ static void write_text(const std::string& name, const std::string& content)
 
 // --------------------------------------------------------------------- octahedral group
 using hm_test::random_rotation;
+
+// the edges of a closed surface whose two triangles' normals differ by more than `deg`
+static std::size_t creased_edges(const HM::Triangle_soup& s, double deg)
+{
+  std::map<std::pair<int, int>, std::vector<Vector_3> > normals;
+  for(const auto& t : s.triangles)
+  {
+    Vector_3 n = CGAL::cross_product(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
+    n = n / std::sqrt(n.squared_length());
+    for(int k = 0; k < 3; ++k)
+      normals[std::make_pair((std::min)(t[k], t[(k + 1) % 3]), (std::max)(t[k], t[(k + 1) % 3]))].push_back(n);
+  }
+  std::size_t creased = 0;
+  for(const auto& e : normals)
+    if(e.second.size() == 2 && e.second[0] * e.second[1] < std::cos(deg * CGAL_PI / 180.)) ++creased;
+  return creased;
+}
+
+// the largest distance from the vertices of `a` to the triangles of `b`
+static double distance_to_soup(const HM::Triangle_soup& a, const HM::Triangle_soup& b)
+{
+  double largest = 0;
+  for(const Point_3& p : a.points)
+  {
+    double d2 = std::numeric_limits<double>::infinity();
+    for(const auto& t : b.triangles)
+      d2 = (std::min)(d2, CGAL::to_double(CGAL::squared_distance(
+                            p, HM::Kernel::Triangle_3(b.points[t[0]], b.points[t[1]], b.points[t[2]]))));
+    largest = (std::max)(largest, std::sqrt(d2));
+  }
+  return largest;
+}
 
 static void test_octahedral_group()
 {
@@ -372,6 +406,18 @@ static void test_bad_surfaces()
     HM::Triangle_soup r = HM::repair_surface(a, HM::Surface_repair_options(), &log);
     HM_CHECK(HM::check_surface(r).ok());
     HM_CHECK(!log.empty());
+    // the smoothed envelope: fewer creased edges than the envelope as wrapped (whose facets
+    // the alpha balls carve), still a valid surface, close to the input
+    HM::Surface_repair_options raw;
+    raw.smoothing_iterations = 0;
+    HM::Triangle_soup w = HM::repair_surface(a, raw, nullptr);
+    HM_CHECK(HM::check_surface(w).ok());
+    const std::size_t creased_raw = creased_edges(w, 30.), creased_smooth = creased_edges(r, 30.);
+    std::cout << "envelope of two cubes: " << creased_raw << " edges creased by more than 30 degrees as wrapped, "
+              << creased_smooth << " smoothed" << std::endl;
+    HM_CHECK(creased_smooth < creased_raw);
+    const double largest = distance_to_soup(r, a);
+    HM_CHECK(largest > 0 && largest < 0.02 * std::sqrt(3.) * 1.5);
   }
 }
 

@@ -55,6 +55,16 @@ struct Surface_repair_options
   double wrap_offset = 1. / 2000.;
   /// skip the local repair and wrap at once
   bool force_wrap = false;
+  /// edge length of the envelope's isotropic remeshing, relative to the bounding-box
+  /// diagonal (`tetrahedralize()` sets it to a third of its tet size)
+  double envelope_edge_length = 0.01;
+  /// steps of implicit mean-curvature flow (`Polygon_mesh_processing::smooth_shape()`)
+  /// on the remeshed envelope, so that the creases its alpha balls carve do not read as
+  /// features; 0 keeps the envelope as wrapped
+  int smoothing_iterations = 3;
+  /// the flow's time step, in squared envelope edge lengths (0.05: the largest vertex
+  /// displacement on the corpus's femur was 1% of the diagonal, the mean 0.1%)
+  double smoothing_time = 0.05;
 };
 
 /// \ingroup PkgHexahedralMeshingRef
@@ -63,8 +73,10 @@ struct Surface_repair_options
 /// `Polygon_mesh_processing::experimental::remove_self_intersections()` (local, keeps the
 /// shape); otherwise, or if that fails, it replaces the surface by an `Alpha_wrap_3`
 /// envelope (always a closed manifold without self-intersections; slightly larger by
-/// the offset, with details below alpha smoothed away).  Each step is noted in
-/// `log`.  Throws `Error(REPAIR_FAILED)` if the result still fails the checks.
+/// the offset, with details below alpha smoothed away), remeshed at
+/// `envelope_edge_length` and smoothed (`smoothing_iterations`; the wrapped envelope is
+/// kept if the smoothed one fails the checks).  Each step is noted in `log`, the last one
+/// the largest and mean distance from the result's vertices to the input.  Throws `Error(REPAIR_FAILED)` if the result still fails the checks.
 CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& soup,
                                             const Surface_repair_options& options = Surface_repair_options(),
                                             std::vector<std::string>* log = nullptr);

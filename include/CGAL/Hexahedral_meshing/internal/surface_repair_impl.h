@@ -15,6 +15,11 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/alpha_wrap_3.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 
 #include <algorithm>
 #include <cmath>
@@ -297,6 +302,57 @@ inline bool check_self_intersections(Triangle_soup& soup, Surface_check& r, bool
 
 } // namespace internal
 
+namespace internal {
+
+// the Alpha_wrap_3 envelope as a surface fit to tet-mesh: the wrap's triangles are long and
+// thin and its surface is creased wherever the alpha balls carved it, which the feature
+// detection would read as hundreds of creases.  Isotropic remeshing at the envelope edge
+// length, a few implicit steps of mean-curvature flow (the time step scaled by the squared
+// edge length, so that one step smooths about one edge's width), and a last remeshing
+inline Triangle_soup smoothed_envelope(const Surface_mesh& wrap, const Surface_repair_options& o, double diag,
+                                       const std::string& name)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Surface_mesh sm = wrap;
+  const double edge = o.envelope_edge_length * diag;
+  PMP::isotropic_remeshing(CGAL::faces(sm), edge, sm, CGAL::parameters::number_of_iterations(3));
+  sm.collect_garbage();
+  PMP::smooth_shape(sm, o.smoothing_time * edge * edge, CGAL::parameters::number_of_iterations(o.smoothing_iterations));
+  PMP::isotropic_remeshing(CGAL::faces(sm), edge, sm, CGAL::parameters::number_of_iterations(1));
+  sm.collect_garbage();
+  return surface_mesh_to_soup(sm, name);
+}
+
+// the largest and the mean distance from the vertices of `envelope` to the triangles of
+// `input`, relative to the diagonal, in words
+inline std::string envelope_distance(const Triangle_soup& envelope, const Triangle_soup& input, double diag)
+{
+  typedef std::vector<Kernel::Triangle_3>::const_iterator Iterator;
+  typedef CGAL::AABB_triangle_primitive<Kernel, Iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
+  std::vector<Kernel::Triangle_3> triangles;
+  for(const auto& t : input.triangles)
+    if(t[0] >= 0 && t[1] >= 0 && t[2] >= 0)
+    {
+      Kernel::Triangle_3 tr(input.points[t[0]], input.points[t[1]], input.points[t[2]]);
+      if(!tr.is_degenerate()) triangles.push_back(tr);
+    }
+  if(triangles.empty() || envelope.points.empty() || !(diag > 0)) return "not measured (no triangle)";
+  Tree tree(triangles.cbegin(), triangles.cend());
+  tree.accelerate_distance_queries();
+  double largest = 0, sum = 0;
+  for(const Point_3& p : envelope.points)
+  {
+    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
+    largest = (std::max)(largest, d);
+    sum += d;
+  }
+  return "largest " + std::to_string(largest / diag) + ", mean " + std::to_string(sum / double(envelope.points.size()) / diag) +
+         " x diagonal";
+}
+
+} // namespace internal
+
 CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_intersections)
 {
   using namespace internal;
@@ -367,6 +423,22 @@ CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& input, const Su
   note("repair: replaced by an Alpha_wrap_3 envelope (alpha = " + std::to_string(o.wrap_alpha) +
        " x diagonal, offset = " + std::to_string(o.wrap_offset) + " x diagonal), " +
        std::to_string(wrapped.triangles.size()) + " triangles");
+  if(o.smoothing_iterations > 0 && o.envelope_edge_length > 0)
+  {
+    Triangle_soup smooth = internal::smoothed_envelope(wrap, o, diag, input.name);
+    Surface_check c4 = check_surface(smooth);
+    if(c4.ok() && c4.euler_characteristic == c3.euler_characteristic)
+    {
+      note("repair: the envelope remeshed (edge " + std::to_string(o.envelope_edge_length) + " x diagonal) and smoothed (" +
+           std::to_string(o.smoothing_iterations) + " steps of curvature flow), " +
+           std::to_string(smooth.triangles.size()) + " triangles");
+      wrapped = std::move(smooth);
+    }
+    else
+      note("repair: the smoothed envelope failed the checks (" +
+           (c4.ok() ? std::string("its Euler characteristic changed") : c4.problem) + "); the envelope is kept as wrapped");
+  }
+  note("repair: distance from the envelope to the input: " + internal::envelope_distance(wrapped, input, diag));
   return wrapped;
 }
 

@@ -291,7 +291,9 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
   {
     if(!o.repair_surface)
       throw Error(info.surface.code, surface.name + ": " + info.surface.problem);
-    soup = repair_surface(surface, Surface_repair_options(), &info.log);
+    Surface_repair_options ro;
+    ro.envelope_edge_length = o.tet_size / 3.;
+    soup = repair_surface(surface, ro, &info.log);
     soup.warnings.clear();
     info.surface = check_surface(soup);
   }
@@ -307,6 +309,7 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     info.log.push_back(std::string("repair: ") + e.what());
     Surface_repair_options ro;
     ro.force_wrap = true;
+    ro.envelope_edge_length = o.tet_size / 3.;
     const long euler = info.surface.euler_characteristic;
     soup = repair_surface(surface, ro, &info.log);
     soup.warnings.clear();
