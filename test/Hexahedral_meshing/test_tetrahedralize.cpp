@@ -291,6 +291,11 @@ static void test_envelope_of_touching_parts()
   HM_CHECK_EQ(c.components, std::size_t(1));
   HM_CHECK_EQ(c.euler_characteristic, 2L);
   HM_CHECK_EQ(info.surface.euler_characteristic, 2L);
+  // the envelope's sizes follow the tet size (alpha 2/9 of it, the offset 1/60)
+  bool sized = false;
+  for(const std::string& line : info.log)
+    sized = sized || line.find("alpha = 0.022222 x diagonal, offset = 0.001667 x diagonal") != std::string::npos;
+  HM_CHECK(sized);
   HM_CHECK(std::find(info.log.begin(), info.log.end(),
                      "repair: the envelope has Euler characteristic 2, the surface 4: the gaps and tunnels narrower "
                      "than the envelope's alpha are closed") != info.log.end());

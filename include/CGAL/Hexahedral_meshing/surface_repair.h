@@ -50,8 +50,10 @@ CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_i
 struct Surface_repair_options
 {
   /// alpha of the `Alpha_wrap_3` fallback, relative to the bounding-box diagonal
+  /// (`tetrahedralize()` sets it to 2/9 of its tet size: 1/150 at the default size)
   double wrap_alpha = 1. / 150.;
   /// offset of the `Alpha_wrap_3` fallback, relative to the bounding-box diagonal
+  /// (`tetrahedralize()`: 1/60 of its tet size, 1/2000 at the default size)
   double wrap_offset = 1. / 2000.;
   /// skip the local repair and wrap at once
   bool force_wrap = false;

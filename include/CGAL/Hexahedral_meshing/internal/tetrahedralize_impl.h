@@ -269,6 +269,21 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
 
 } // namespace internal
 
+namespace internal {
+// the repair's sizes follow the tet size: an envelope finer than the tets costs time and
+// keeps nothing the tets can show, a coarser one loses what they could.  At the default tet
+// size (0.03 of the diagonal) alpha is 1/150 and the offset 1/2000 of the diagonal
+inline Surface_repair_options repair_options_for(const Tetrahedralization_options& o, bool force_wrap)
+{
+  Surface_repair_options ro;
+  ro.force_wrap = force_wrap;
+  ro.wrap_alpha = o.tet_size * (2. / 9.);
+  ro.wrap_offset = o.tet_size * (1. / 60.);
+  ro.envelope_edge_length = o.tet_size / 3.;
+  return ro;
+}
+} // namespace internal
+
 CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, const Tetrahedralization_options& o,
                                                Tetrahedralization_info* info_ptr)
 {
@@ -291,9 +306,7 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
   {
     if(!o.repair_surface)
       throw Error(info.surface.code, surface.name + ": " + info.surface.problem);
-    Surface_repair_options ro;
-    ro.envelope_edge_length = o.tet_size / 3.;
-    soup = repair_surface(surface, ro, &info.log);
+    soup = repair_surface(surface, internal::repair_options_for(o, false), &info.log);
     soup.warnings.clear();
     info.surface = check_surface(soup);
   }
@@ -307,11 +320,8 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     if(!o.repair_surface || e.code() != MESHING_FAILED) throw;
     // thin parts: mesh an envelope instead
     info.log.push_back(std::string("repair: ") + e.what());
-    Surface_repair_options ro;
-    ro.force_wrap = true;
-    ro.envelope_edge_length = o.tet_size / 3.;
     const long euler = info.surface.euler_characteristic;
-    soup = repair_surface(surface, ro, &info.log);
+    soup = repair_surface(surface, internal::repair_options_for(o, true), &info.log);
     soup.warnings.clear();
     info.surface = check_surface(soup);
     if(info.surface.euler_characteristic != euler)
