@@ -416,8 +416,12 @@ static void test_bad_surfaces()
     std::cout << "envelope of two cubes: " << creased_raw << " edges creased by more than 30 degrees as wrapped, "
               << creased_smooth << " smoothed" << std::endl;
     HM_CHECK(creased_smooth < creased_raw);
-    const double largest = distance_to_soup(r, a);
-    HM_CHECK(largest > 0 && largest < 0.02 * std::sqrt(3.) * 1.5);
+    // within 2% of the diagonal of the input, as on the corpus's femur (1%); the offset
+    // alone puts it 1/2000 away
+    const double diagonal = std::sqrt(1.5 * 1.5 + 1.3 * 1.3 + 1.2 * 1.2);
+    const double largest = distance_to_soup(r, a) / diagonal;
+    std::cout << "envelope of two cubes: largest distance to the input " << largest << " x diagonal" << std::endl;
+    HM_CHECK(largest >= 1. / 2000. * 0.99 && largest < 0.02);
   }
 }
 

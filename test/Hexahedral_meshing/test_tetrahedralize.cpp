@@ -310,10 +310,10 @@ static void test_envelope_of_touching_parts()
   HM::Triangle_soup w = wrapped;
   HM_CHECK(HM::check_surface(w).ok());
   HM_CHECK(wrapped.triangles.size() > cube.triangles.size());
-  HM_CHECK(log.size() >= 3 && log[1] == "repair: wrapping as asked");
-  // the last note: how far the envelope is from the input (about the offset, 1/2000 of the
-  // diagonal, plus what the smoothing moved)
-  HM_CHECK(log.back().find("repair: distance from the envelope to the input: largest ") == 0);
+  // the wrap, its remeshing and smoothing, and how far the result is from the input
+  HM_CHECK(log.size() == 5 && log[1] == "repair: wrapping as asked");
+  HM_CHECK(log.size() == 5 && log[3].find("repair: the envelope remeshed") == 0);
+  HM_CHECK(log.size() == 5 && log[4].find("repair: distance from the envelope to the input: largest ") == 0);
 }
 
 int main()

@@ -205,8 +205,9 @@ struct Map_info
   /// the signed parameter-space volume sum_t det J_t vol_t of the continuous minimiser
   /// (integers free, before any untangling), and the volume the frames ask for,
   /// sum_t det(F_t^T / h_t) vol_t (the shape's volume in hexes).  A continuous volume far
-  /// below the target is a collapse of the whole map by its constraints (the singular
-  /// lines' transverse coordinates tied across the shape), not a local fold
+  /// below the target is a collapse of the whole map by its constraints (transitions,
+  /// boundary planes, singular lines: a singularity graph not meshable as a whole), not a
+  /// local fold
   double continuous_volume = 0, target_volume = 0;
   /// nonzeros of the reduced system's lower triangle
   long system_nonzeros = 0;

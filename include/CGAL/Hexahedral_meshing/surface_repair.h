@@ -64,8 +64,9 @@ struct Surface_repair_options
   /// on the remeshed envelope, so that the creases its alpha balls carve do not read as
   /// features; 0 keeps the envelope as wrapped
   int smoothing_iterations = 3;
-  /// the flow's time step, in squared envelope edge lengths (0.05: the largest vertex
-  /// displacement on the corpus's femur was 1% of the diagonal, the mean 0.1%)
+  /// the flow's time step, in squared envelope edge lengths, so that the smoothing is the
+  /// same at any scale (0.05: the corpus's femur then lies within 1% of the diagonal of its
+  /// input, 0.1% on average)
   double smoothing_time = 0.05;
 };
 
@@ -78,7 +79,8 @@ struct Surface_repair_options
 /// the offset, with details below alpha smoothed away), remeshed at
 /// `envelope_edge_length` and smoothed (`smoothing_iterations`; the wrapped envelope is
 /// kept if the smoothed one fails the checks).  Each step is noted in `log`, the last one
-/// the largest and mean distance from the result's vertices to the input.  Throws `Error(REPAIR_FAILED)` if the result still fails the checks.
+/// the largest and mean distance from the result's vertices to the input.  Throws
+/// `Error(REPAIR_FAILED)` if the result still fails the checks.
 CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& soup,
                                             const Surface_repair_options& options = Surface_repair_options(),
                                             std::vector<std::string>* log = nullptr);

@@ -100,6 +100,14 @@ inline void round_map(const Map_energy& E, const Integer_solutions& solutions, c
   }
 }
 
+// the Jacobian of cell c's affine map from corner parameters `par`
+inline Eigen::Matrix3d parameter_jacobian(const Map_energy& E, const Corner_parameters& par, int c)
+{
+  Eigen::Matrix<double, 3, 4> X;
+  for(int l = 0; l < 4; ++l) X.col(l) = par[c][l];
+  return X * E.grads[c];
+}
+
 // the signed parameter-space volume of corner parameters `par` and the frames' target
 // volume (both in hexes)
 inline void signed_volumes(const Map_energy& E, const Corner_parameters& par, double& volume, double& target)
@@ -107,9 +115,7 @@ inline void signed_volumes(const Map_energy& E, const Corner_parameters& par, do
   volume = target = 0;
   for(int c = 0; c < E.cells(); ++c)
   {
-    Eigen::Matrix<double, 3, 4> X;
-    for(int l = 0; l < 4; ++l) X.col(l) = par[c][l];
-    volume += (X * E.grads[c]).determinant() * std::abs(E.vols[c]);
+    volume += parameter_jacobian(E, par, c).determinant() * std::abs(E.vols[c]);
     target += E.targets[c].determinant() * std::abs(E.vols[c]);
   }
 }
@@ -123,9 +129,7 @@ inline void finish_map(const Tetrahedral_mesh& m, const Map_energy& E, Corner_pa
   map.parameters.swap(par);
   for(int c = 0; c < nc; ++c)
   {
-    Eigen::Matrix<double, 3, 4> X;
-    for(int l = 0; l < 4; ++l) X.col(l) = map.parameters[c][l];
-    info.parameter_volume += std::abs((X * E.grads[c]).determinant()) * std::abs(E.vols[c]);
+    info.parameter_volume += std::abs(parameter_jacobian(E, map.parameters, c).determinant()) * std::abs(E.vols[c]);
     for(int i = 0; i < 4; ++i)
     {
       const int n = m.neighbors[c][i];

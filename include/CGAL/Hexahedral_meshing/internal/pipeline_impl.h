@@ -105,8 +105,8 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
     out << "; the continuous map collapses as a whole: its signed volume is " << mi.continuous_volume
         << " hexes where the shape holds about " << mi.target_volume << " ("
         << 100. * mi.continuous_volume / mi.target_volume
-        << "%), so its constraints (the singular lines' transverse coordinates, tied across the shape) "
-           "conflict, not only at a local fold";
+        << "%), so its constraints (transitions, boundary planes, singular lines) leave it no room: the "
+           "singularity graph is not meshable as a whole, not only at a local fold";
     collapse = out.str();
   }
   if(mi.pinning_lines > 0 && !repair_when_pinned)

@@ -307,8 +307,8 @@ namespace internal {
 // the Alpha_wrap_3 envelope as a surface fit to tet-mesh: the wrap's triangles are long and
 // thin and its surface is creased wherever the alpha balls carved it, which the feature
 // detection would read as hundreds of creases.  Isotropic remeshing at the envelope edge
-// length, a few implicit steps of mean-curvature flow (the time step scaled by the squared
-// edge length, so that one step smooths about one edge's width), and a last remeshing
+// length, a few implicit steps of mean-curvature flow (the time step in squared edge
+// lengths, so that it smooths alike at any scale), and a last remeshing
 inline Triangle_soup smoothed_envelope(const Surface_mesh& wrap, const Surface_repair_options& o, double diag,
                                        const std::string& name)
 {
@@ -324,7 +324,9 @@ inline Triangle_soup smoothed_envelope(const Surface_mesh& wrap, const Surface_r
 }
 
 // the largest and the mean distance from the vertices of `envelope` to the triangles of
-// `input`, relative to the diagonal, in words
+// `input`, relative to the diagonal, in words.  One-sided on purpose (not
+// hausdorff_distance()): a self-intersecting input has triangles inside the solid, which
+// the envelope must not come near
 inline std::string envelope_distance(const Triangle_soup& envelope, const Triangle_soup& input, double diag)
 {
   typedef std::vector<Kernel::Triangle_3>::const_iterator Iterator;
