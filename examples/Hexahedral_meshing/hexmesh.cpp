@@ -1,6 +1,7 @@
 // hexmesh: the command line of the Hexahedral_meshing package.
 //
 //   hexmesh [INPUT] [-o|--output PREFIX] [--tet-size R] [--hex-size R] [--feature-angle DEG]
+//           [--refine-surface DEG]
 //           [--repair] [--frames FILE] [--diffusion-steps N] [--stop-after STAGE]
 //           [--threads N] [--resmoothing M] [--max-memory MIB] [--quiet] [-h|--help]
 //
@@ -49,6 +50,9 @@ const char* usage =
   "  --tet-size R     tet edge length relative to the bounding-box diagonal (default 0.03)\n"
   "  --hex-size R     hex edge length relative to the bounding-box diagonal (default 0.05)\n"
   "  --feature-angle D  sharp-edge threshold in degrees, in (0, 180) (default 30)\n"
+  "  --refine-surface D  before meshing, refine the surface (Loop subdivision, feature\n"
+  "                   curves kept as creases) until neighbouring triangles off the curves\n"
+  "                   turn by at most D degrees, at most 3 steps (default 0: as given)\n"
   "  --repair         repair a self-intersecting, open or non-manifold surface\n"
   "                   (Polygon_mesh_processing, or an Alpha_wrap_3 envelope)\n"
   "  --frames FILE    use this frame field (one line per cell: 3x3 matrix row by row,\n"
@@ -137,6 +141,12 @@ int main(int argc, char** argv)
       else if(a == "--tet-size") { options.tetrahedralization.tet_size = parse_real(a, next); ++i; }
       else if(a == "--hex-size") { options.hex_size = parse_real(a, next); ++i; }
       else if(a == "--feature-angle") { options.tetrahedralization.feature_angle = parse_real(a, next); ++i; }
+      else if(a == "--refine-surface")
+      {
+        options.tetrahedralization.refinement_angle = parse_real(a, next); ++i;
+        if(!(options.tetrahedralization.refinement_angle >= 0 && options.tetrahedralization.refinement_angle < 180))
+          throw Bad_argument{"--refine-surface must be in [0, 180) degrees"};
+      }
       else if(a == "--repair") options.tetrahedralization.repair_surface = true;
       else if(a == "--frames")
       {

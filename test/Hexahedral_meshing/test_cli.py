@@ -83,7 +83,7 @@ def check_options(hexmesh, data_dir, work):
           "--help and README synopsis: only in the help %s, only in the README %s" % (
               sorted(help_options - readme_options), sorted(readme_options - help_options)))
     for args in (["--frobnicate"], ["--tet-size", "abc"], ["--tet-size", "0"], ["--tet-size"],
-                 ["--hex-size", "-1"], ["--feature-angle", "400"], ["--feature-angle", "0"], ["--feature-angle", "180"], ["--stop-after", "never"],
+                 ["--hex-size", "-1"], ["--feature-angle", "400"], ["--feature-angle", "0"], ["--feature-angle", "180"], ["--refine-surface", "-5"], ["--refine-surface", "180"], ["--stop-after", "never"],
                  ["--threads", "0"], ["--max-memory", "0"], ["--max-memory", "x"], ["a.off", "b.off"],
                  ["--resmoothing", "newton"], ["--resmoothing"]):
         r = run(hexmesh, args, work)

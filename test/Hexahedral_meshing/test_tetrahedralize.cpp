@@ -169,9 +169,9 @@ static void test_models()
 }
 
 // Feature curves: a prism of 10 facets turns 36 degrees at each side edge and 90 at its
-// rims.  At the scale of a hex edge of 0.8 the side edges' neighbours (0.31 away) share
-// their turning: a tessellated cylinder, whose only creases are its two rims; at a scale of
-// 0.2 the facets are wider than half a hex and every edge is a crease, the rims split at
+// rims.  At the scale of a hex edge of 0.8 or 0.4 the side edges' neighbours (0.31 away)
+// share their turning: a tessellated cylinder, whose only creases are its two rims; at a
+// scale of 0.2 the facets are wider than a hex and every edge is a crease, the rims split at
 // the corners where three creases meet.  A cube has its 12 edges.  Short curves with a free
 // end go; a bad angle is refused.
 static void test_feature_curves()
@@ -201,6 +201,13 @@ static void test_feature_curves()
   const std::vector<HM::Feature_curve> np_curves =
     HM::detect_feature_curves(prism, HM::parameters::feature_angle(30.).hex_edge_length(0.8));
   HM_CHECK_EQ(np_curves.size(), curves.size());
+  // at a scale of 0.4 the facets (0.31 wide) are wider than half a hex edge: a coarse
+  // tessellation, whose neighbours are one triangle height away; the test looks that far
+  // (up to a whole hex edge) and still finds the side edges alike
+  o.scale = 0.4;
+  HM::detect_feature_curves(prism, o, &info);
+  HM_CHECK_EQ(info.tessellation_edges, 10L);
+  HM_CHECK_EQ(info.curves_kept, 2L);
   o.scale = 0.2;
   curves = HM::detect_feature_curves(prism, o, &info);
   HM_CHECK_EQ(info.tessellation_edges, 0L);
@@ -316,8 +323,58 @@ static void test_envelope_of_touching_parts()
   HM_CHECK(log.size() == 5 && log[4].find("repair: distance from the envelope to the input: largest ") == 0);
 }
 
+// Refinement of a coarse smooth surface: the prism's sides (36 degrees between facets) are
+// refined until neighbours turn by at most 10 degrees, its rims kept as creases: the caps
+// stay in their planes, the surface stays closed and near the input, and the tet mesh
+// still protects the rims.  A cube (flat faces between creases) needs no refinement.
+static void test_surface_refinement()
+{
+  const HM::Triangle_soup prism = HM::make_cylinder_surface(0.5, 1., 10);
+  HM::Tetrahedralization_options o;
+  o.feature_scale = 0.8 / std::sqrt(3.);
+  o.refinement_angle = 10.;
+  HM::Tetrahedralization_info info;
+  const HM::Tetrahedral_mesh m = HM::tetrahedralize(prism, o, &info);
+  const HM::Triangle_soup& r = info.meshed_surface;
+  std::cout << "prism refined: " << info.refinement_steps << " steps, " << r.triangles.size() << " triangles, turn "
+            << info.refinement_turn_before_deg << " -> " << info.refinement_turn_after_deg << " deg" << std::endl;
+  HM_CHECK(std::abs(info.refinement_turn_before_deg - 36.) < 1e-6);
+  HM_CHECK(info.refinement_turn_after_deg <= 10.);
+  HM_CHECK(info.refinement_steps >= 2 && info.refinement_steps <= o.refinement_steps);
+  HM_CHECK_EQ(r.triangles.size(), prism.triangles.size() << (2 * info.refinement_steps));
+  HM::Triangle_soup copy = r;
+  const HM::Surface_check sc = HM::check_surface(copy);
+  HM_CHECK(sc.ok());
+  HM_CHECK_EQ(sc.euler_characteristic, 2L);
+  std::size_t on_caps = 0;
+  for(const Point_3& p : r.points)
+  {
+    HM_CHECK(p.z() >= 0. && p.z() <= 1.);
+    on_caps += p.z() == 0. || p.z() == 1.;
+    const double radius = std::sqrt(p.x() * p.x() + p.y() * p.y());
+    HM_CHECK(radius <= 0.5 + 1e-12);
+    // the facets of the input are 0.5 cos 18 = 0.476 from the axis: the sides move inward
+    // by a fraction of that at most
+    if(p.z() > 0. && p.z() < 1.) HM_CHECK(radius > 0.45);
+  }
+  HM_CHECK(on_caps > 0);
+  HM_CHECK(std::find_if(info.log.begin(), info.log.end(), [](const std::string& l) {
+             return l.find("refinement: ") == 0 && l.find("distance to the input: largest ") != std::string::npos;
+           }) != info.log.end());
+  HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
+  HM_CHECK(!m.feature_edges.empty());
+  for(const auto& e : m.feature_edges)
+    HM_CHECK(m.points[e[0]].z() == m.points[e[1]].z() && (m.points[e[0]].z() == 0. || m.points[e[0]].z() == 1.));
+  // the cube's faces are flat: nothing to refine, the surface meshed as given
+  const HM::Triangle_soup cube = HM::make_cube_surface(1., 3);
+  HM::tetrahedralize(cube, o, &info);
+  HM_CHECK_EQ(info.refinement_steps, 0);
+  HM_CHECK(info.meshed_surface.triangles == cube.triangles);
+}
+
 int main()
 {
+  test_surface_refinement();
   test_envelope_of_touching_parts();
   test_sizes_from_shape();
   test_feature_curves();

@@ -54,6 +54,15 @@ struct Tetrahedralization_options
   double feature_scale = 0.05;
   /// protect the feature curves of `detect_feature_curves()` (edges and corners)
   bool detect_features = true;
+  /// refine a coarse tessellation of a smooth surface before meshing, until no two
+  /// triangles that meet outside a feature curve turn by more than this (degrees): each
+  /// step splits every triangle in four and puts the new vertices on a curved patch through
+  /// the old ones (Phong tessellation), feature curves kept as creases.  The frames follow
+  /// the tet boundary's facets, which lie on these triangles.  0: the surface as given
+  double refinement_angle = 0.;
+  /// at most this many refinement steps, and no step beyond `refinement_triangles`
+  int refinement_steps = 3;
+  std::size_t refinement_triangles = 400000;
   /// repair a surface that fails `check_surface()` instead of refusing it
   bool repair_surface = false;
   /// `sliver_bound` of `perturb_mesh_3()` and `exude_mesh_3()` (degrees); 0 skips both
@@ -74,6 +83,10 @@ struct Tetrahedralization_info
   std::vector<std::string> log;
   /// number of Mesh_3 feature edges protected
   std::size_t feature_polylines = 0;
+  /// refinement steps of the surface (`Tetrahedralization_options::refinement_angle`) and
+  /// the largest turn between neighbouring triangles outside feature curves before and after
+  int refinement_steps = 0;
+  double refinement_turn_before_deg = 0, refinement_turn_after_deg = 0;
   /// the smallest tet size the sizing field asked for, relative to the diagonal, and the
   /// number of tets estimated from it before meshing
   double smallest_tet_size = 0, estimated_tets = 0;

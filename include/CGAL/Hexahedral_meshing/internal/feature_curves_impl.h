@@ -119,12 +119,24 @@ inline std::vector<char> concentrated_turns(const Triangle_soup& s, const Surfac
     if(!candidate[e]) continue;
     const Point_3 &a = s.points[E.vertices[e][0]], &b = s.points[E.vertices[e][1]];
     const Vector_3 d = (b - a) / std::sqrt((b - a).squared_length());
-    // the cells the segment's radius-neighbourhood touches
+    // on a coarse tessellation the next parallel edge is a triangle height away, which may
+    // be more than `radius`: below 60 degrees (a facet edge of a smooth surface turns less)
+    // the neighbourhood reaches one and a half heights, up to twice `radius`; a sharper
+    // edge keeps `radius`, so that the two rims of a plate thinner than a hex stay creases
+    double height = 0;
+    if(std::abs(E.turn[e]) < CGAL_PI / 3)
+      for(int f : E.faces[e])
+        if(f >= 0)
+          for(int v : s.triangles[f])
+            height = (std::max)(height, std::sqrt(CGAL::squared_distance(s.points[v], Kernel::Line_3(a, b))));
+    const double reach = (std::max)(radius, (std::min)(1.5 * height, 2 * radius));
+    const long span = long(std::ceil(reach / radius));
+    // the cells the segment's neighbourhood touches
     const std::array<long, 3> ca = cell_of(a), cb = cell_of(b);
     double shared = 0;
-    for(long i = (std::min)(ca[0], cb[0]) - 1; i <= (std::max)(ca[0], cb[0]) + 1; ++i)
-      for(long j = (std::min)(ca[1], cb[1]) - 1; j <= (std::max)(ca[1], cb[1]) + 1; ++j)
-        for(long k = (std::min)(ca[2], cb[2]) - 1; k <= (std::max)(ca[2], cb[2]) + 1; ++k)
+    for(long i = (std::min)(ca[0], cb[0]) - span; i <= (std::max)(ca[0], cb[0]) + span; ++i)
+      for(long j = (std::min)(ca[1], cb[1]) - span; j <= (std::max)(ca[1], cb[1]) + span; ++j)
+        for(long k = (std::min)(ca[2], cb[2]) - span; k <= (std::max)(ca[2], cb[2]) + span; ++k)
         {
           auto it = grid.find({{i, j, k}});
           if(it == grid.end()) continue;
@@ -135,7 +147,7 @@ inline std::vector<char> concentrated_turns(const Triangle_soup& s, const Surfac
             const double lf = std::sqrt(df.squared_length());
             if(!(lf > 0) || std::abs(df * d) < cos_parallel * lf) continue;
             const Point_3 &fa = s.points[E.vertices[f][0]], &fb = s.points[E.vertices[f][1]];
-            if((std::min)(beside_distance(mid[f], a, b), beside_distance(mid[e], fa, fb)) > radius) continue;
+            if((std::min)(beside_distance(mid[f], a, b), beside_distance(mid[e], fa, fb)) > reach) continue;
             shared += std::abs(E.turn[f]);
           }
         }

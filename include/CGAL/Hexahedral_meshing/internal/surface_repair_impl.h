@@ -9,6 +9,7 @@
 
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
 #include <CGAL/Hexahedral_meshing/internal/fan_cycle.h>
+#include <CGAL/Hexahedral_meshing/internal/surface_refinement.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -323,36 +324,6 @@ inline Triangle_soup smoothed_envelope(const Surface_mesh& wrap, const Surface_r
   return surface_mesh_to_soup(sm, name);
 }
 
-// the largest and the mean distance from the vertices of `envelope` to the triangles of
-// `input`, relative to the diagonal, in words.  One-sided on purpose (not
-// hausdorff_distance()): a self-intersecting input has triangles inside the solid, which
-// the envelope must not come near
-inline std::string envelope_distance(const Triangle_soup& envelope, const Triangle_soup& input, double diag)
-{
-  typedef std::vector<Kernel::Triangle_3>::const_iterator Iterator;
-  typedef CGAL::AABB_triangle_primitive<Kernel, Iterator> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
-  std::vector<Kernel::Triangle_3> triangles;
-  for(const auto& t : input.triangles)
-    if(t[0] >= 0 && t[1] >= 0 && t[2] >= 0)
-    {
-      Kernel::Triangle_3 tr(input.points[t[0]], input.points[t[1]], input.points[t[2]]);
-      if(!tr.is_degenerate()) triangles.push_back(tr);
-    }
-  if(triangles.empty() || envelope.points.empty() || !(diag > 0)) return "not measured (no triangle)";
-  Tree tree(triangles.cbegin(), triangles.cend());
-  tree.accelerate_distance_queries();
-  double largest = 0, sum = 0;
-  for(const Point_3& p : envelope.points)
-  {
-    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
-    largest = (std::max)(largest, d);
-    sum += d;
-  }
-  return "largest " + std::to_string(largest / diag) + ", mean " + std::to_string(sum / double(envelope.points.size()) / diag) +
-         " x diagonal";
-}
-
 } // namespace internal
 
 CGAL_HM_INLINE Surface_check check_surface(Triangle_soup& soup, bool test_self_intersections)
@@ -440,7 +411,7 @@ CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& input, const Su
       note("repair: the smoothed envelope failed the checks (" +
            (c4.ok() ? std::string("its Euler characteristic changed") : c4.problem) + "); the envelope is kept as wrapped");
   }
-  note("repair: distance from the envelope to the input: " + internal::envelope_distance(wrapped, input, diag));
+  note("repair: distance from the envelope to the input: " + internal::surface_distance(wrapped, input, diag));
   return wrapped;
 }
 

@@ -9,6 +9,7 @@
 
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
+#include <CGAL/Hexahedral_meshing/internal/surface_refinement.h>
 #include <CGAL/Hexahedral_meshing/memory_estimate.h>
 
 #include <CGAL/Mesh_triangulation_3.h>
@@ -284,6 +285,54 @@ inline Surface_repair_options repair_options_for(const Tetrahedralization_option
 }
 } // namespace internal
 
+namespace internal {
+
+// the surface refined where it is smooth and coarse (`refine_smooth_surface()`); `soup`
+// itself if nothing needs it, or if the refined surface fails the checks
+inline Triangle_soup refined_surface(const Triangle_soup& soup, const Tetrahedralization_options& o,
+                                     Tetrahedralization_info& info)
+{
+  info.refinement_steps = 0;
+  info.refinement_turn_before_deg = info.refinement_turn_after_deg = 0;
+  if(!(o.refinement_angle > 0) || o.refinement_steps <= 0) return soup;
+  const CGAL::Bbox_3 bb = soup.bbox();
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  std::vector<Feature_curve> curves;
+  if(o.detect_features)
+  {
+    Feature_curve_options fo;
+    fo.feature_angle = o.feature_angle;
+    fo.scale = o.feature_scale * diag;
+    curves = detect_feature_curves(soup, fo);
+  }
+  Surface_refinement r;
+  Triangle_soup refined =
+    refine_smooth_surface(soup, curves, o.refinement_angle, 60., o.refinement_steps, o.refinement_triangles, r);
+  info.refinement_turn_before_deg = r.largest_turn_before_deg;
+  info.refinement_turn_after_deg = r.largest_turn_before_deg;
+  if(r.steps == 0) return soup;
+  const Surface_check check = check_surface(refined);
+  if(!check.ok() || check.euler_characteristic != info.surface.euler_characteristic)
+  {
+    info.log.push_back("refinement: the refined surface fails the checks (" +
+                       (check.ok() ? std::string("another Euler characteristic") : check.problem) +
+                       "): the surface is meshed as given");
+    return soup;
+  }
+  info.refinement_steps = r.steps;
+  info.refinement_turn_after_deg = r.largest_turn_after_deg;
+  info.log.push_back("refinement: " + std::to_string(r.steps) + " steps, " + std::to_string(soup.triangles.size()) +
+                     " -> " + std::to_string(refined.triangles.size()) +
+                     " triangles; largest turn between neighbours off the feature curves " +
+                     one_decimal(r.largest_turn_before_deg) + " -> " + one_decimal(r.largest_turn_after_deg) +
+                     " deg; distance to the input: " + surface_distance(refined, soup, diag));
+  refined.warnings.clear();
+  return refined;
+}
+
+} // namespace internal
+
 CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, const Tetrahedralization_options& o,
                                                Tetrahedralization_info* info_ptr)
 {
@@ -310,6 +359,7 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     soup.warnings.clear();
     info.surface = check_surface(soup);
   }
+  soup = internal::refined_surface(soup, o, info);
   try
   {
     info.meshed_surface = soup;
