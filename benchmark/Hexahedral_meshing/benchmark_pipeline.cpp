@@ -1,5 +1,7 @@
 // benchmark_pipeline: runs the pipeline on the bundled models at three tet sizes and prints
-// one table row per run: model, tets, seconds per stage, peak memory.
+// one table row per run: model, tets, seconds per stage, peak memory, and the shares of the
+// whole run taken by the feature curves and by the sizes from the shape (their field and
+// its queries during Mesh_3).
 //
 //   benchmark_pipeline [--data DIR] [--stop-after STAGE] [--sizes a,b,c] [--models m1,m2,...]
 //                      [--resmoothing gauss-newton|gauss-seidel]
@@ -170,7 +172,7 @@ int main(int argc, char** argv)
   }
   std::printf("%-14s %7s %9s", "model", "tet_size", "tets");
   for(int k = 0; k <= int(stop); ++k) std::printf(" %8s", (std::string(HM::stage_name(HM::Stage(k))).substr(0, 6) + "_s").c_str());
-  std::printf(" %8s", "peak_MB");
+  std::printf(" %8s %8s %8s", "peak_MB", "curves_%", "sizing_%");
   if(stop >= HM::STAGE_FIELD) std::printf(" %9s %8s %8s", "energy", "misal_av", "misal_mx");
   if(stop >= HM::STAGE_SINGULARITIES) std::printf(" %8s %6s %6s %6s %6s", "match_mx", "sing", "Comp", "Zz-in", "Zz-surf");
   if(stop >= HM::STAGE_CORRECTION) std::printf(" %7s %9s %7s %7s %9s", "fix_s", "resmoo_s", "ang_fix", "ang_rs", "E_rs");
@@ -186,8 +188,20 @@ int main(int argc, char** argv)
       const Run r = run_one(input, analytic ? m.substr(6) : m, size, m == "elk", stop, resmoothing);
       const std::string& j = r.report;
       std::printf("%-14s %7.3f %9.0f", r.model.c_str(), r.size, json_number(j, "tets"));
-      for(int k = 0; k <= int(stop); ++k) std::printf(" %8.2f", stage_seconds(j, HM::stage_name(HM::Stage(k))));
-      std::printf(" %8.1f", r.peak_kb / 1024.0);
+      double total = 0;
+      for(int k = 0; k <= int(stop); ++k)
+      {
+        const double t = stage_seconds(j, HM::stage_name(HM::Stage(k)));
+        std::printf(" %8.2f", t);
+        if(t == t) total += t;
+      }
+      // a failed map has no stage entry, but its report has its time
+      const std::size_t map_at = j.find("\"map\": {");
+      if(stop >= HM::STAGE_MAP && !(stage_seconds(j, "map") >= 0) && map_at != std::string::npos)
+        total += json_number(j, "seconds", map_at);
+      // the shares of the run that the feature curves and the sizes from the shape take
+      std::printf(" %8.1f %8.1f %8.1f", r.peak_kb / 1024.0, 100 * json_number(j, "feature_curve_seconds") / total,
+                  100 * json_number(j, "tet_sizing_seconds") / total);
       if(stop >= HM::STAGE_FIELD)
         std::printf(" %9.5f %8.3f %8.1f", json_number(j, "field_energy"), json_number(j, "field_misalignment_mean_deg"),
                     json_number(j, "field_misalignment_max_deg"));

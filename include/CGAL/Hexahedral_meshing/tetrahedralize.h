@@ -94,6 +94,9 @@ struct Tetrahedralization_info
   std::vector<Feature_curve> feature_curves;
   Feature_curve_info feature_curve_info;
   double seconds_mesh_3 = 0, seconds_optimisation = 0;
+  /// the sizes from the shape: building the thickness field and its queries during
+  /// Mesh_3 (part of `seconds_mesh_3`); the surface refinement
+  double seconds_sizing = 0, seconds_refinement = 0;
   /// the boundary checks of the result
   Tetrahedral_mesh_check check;
 };

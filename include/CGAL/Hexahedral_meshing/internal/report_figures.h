@@ -47,7 +47,12 @@ inline Report_figures figures_of(const Tetrahedralization_info& t)
           {"mesh_3_seconds", t.seconds_mesh_3},
           {"tet_size_smallest", t.smallest_tet_size},
           {"estimated_tets_graded", t.estimated_tets},
-          {"mesh_3_optimisation_seconds", t.seconds_optimisation}};
+          {"mesh_3_optimisation_seconds", t.seconds_optimisation},
+          {"tet_sizing_seconds", t.seconds_sizing},
+          {"surface_refinement_steps", double(t.refinement_steps)},
+          {"surface_refinement_turn_before_deg", t.refinement_turn_before_deg},
+          {"surface_refinement_turn_after_deg", t.refinement_turn_after_deg},
+          {"surface_refinement_seconds", t.seconds_refinement}};
 }
 
 inline Report_figures figures_of(const Frame_field_info& f)

@@ -22,7 +22,9 @@
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 
+#include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
@@ -222,16 +224,27 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   // sizes from the shape: below `tet_size` where the solid is thin or a gap narrow, down to
   // `minimum_tet_size` (relative), so that Mesh_3 keeps the surface's topology
   const double smallest = (std::min)(size, o.minimum_tet_size * diag);
-  const Thickness_sizing sizing(soup, size, smallest);
-  info.smallest_tet_size = sizing.smallest_size() / diag;
-  info.estimated_tets = estimate_number_of_tets(soup, o.tet_size) + sizing.additional_tets();
+  CGAL::Real_timer sizing_timer;
+  sizing_timer.start();
+  const Thickness_sizing thickness(soup, size, smallest);
+  info.seconds_sizing += sizing_timer.time();
+  // Mesh_3 copies its criteria: the copies add the time of their queries to one total
+  const std::shared_ptr<double> query_seconds = std::make_shared<double>(0.);
+  const auto sizing = [thickness, query_seconds](const Point_3& q, int, const Mesh_3_domain::Index&) {
+    const auto start = std::chrono::steady_clock::now();
+    const double s = thickness(q);
+    *query_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s;
+  };
+  info.smallest_tet_size = thickness.smallest_size() / diag;
+  info.estimated_tets = estimate_number_of_tets(soup, o.tet_size) + thickness.additional_tets();
   if(o.maximum_tets > 0 && info.estimated_tets > o.maximum_tets)
     throw Error(INPUT_TOO_LARGE, soup.name + ": about " + std::to_string(long(info.estimated_tets)) +
                                    " tets (tet size " + std::to_string(o.tet_size) + ", down to " +
                                    std::to_string(info.smallest_tet_size) + " at its thin parts) are more than the "
                                    "memory limit allows (" + std::to_string(long(o.maximum_tets)) +
                                    "); use a larger --tet-size, or --max-memory MIB to change the limit");
-  const auto distance = [sizing](const Point_3& q, int, const Mesh_3_domain::Index&) { return 0.1 * sizing(q); };
+  const auto distance = [sizing](const Point_3& q, int d, const Mesh_3_domain::Index& i) { return 0.1 * sizing(q, d, i); };
   Mesh_3_criteria criteria(p::edge_size = sizing, p::facet_angle = 25, p::facet_size = sizing,
                            p::facet_distance = distance, p::cell_radius_edge_ratio = 3, p::cell_size = sizing);
   // Mesh_3 draws from the default generator too; seed it for determinism.
@@ -240,6 +253,7 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   timer.start();
   Mesh_3_c3t3 c3t3 = CGAL::make_mesh_3<Mesh_3_c3t3>(domain, criteria, p::no_perturb(), p::no_exude());
   info.seconds_mesh_3 += timer.time();
+  info.seconds_sizing += *query_seconds;
   if(c3t3.number_of_cells_in_complex() == 0)
     throw Error(MESHING_FAILED, soup.name + ": Mesh_3 produced no tetrahedra (tet size too large?)");
   info.feature_polylines = std::size_t(c3t3.number_of_edges_in_complex());
@@ -359,7 +373,10 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     soup.warnings.clear();
     info.surface = check_surface(soup);
   }
+  CGAL::Real_timer refinement_timer;
+  refinement_timer.start();
   soup = internal::refined_surface(soup, o, info);
+  info.seconds_refinement = refinement_timer.time();
   try
   {
     info.meshed_surface = soup;

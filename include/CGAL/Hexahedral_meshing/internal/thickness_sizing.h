@@ -17,6 +17,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -57,6 +58,7 @@ public:
       const double w = gaps ? (std::min)(thickness, distance_along_normal(f, 1.)) : thickness;
       size_[f] = (std::max)(smallest, (std::min)(largest, fraction * w));
     }
+    mark_refined_neighbourhood();
   }
 
   /// the tets the refinement adds to a uniform mesh at the largest size: near a triangle
@@ -87,6 +89,9 @@ public:
   }
   double operator()(const Point_3& p) const
   {
+    // far from every refined triangle the size is the largest whichever triangle is
+    // nearest: no query (the same value as with it)
+    if(!near_refined(p)) return largest_;
     const auto cp = tree_->closest_point_and_primitive(p);
     const std::size_t f = std::size_t(std::distance(triangles_->cbegin(), cp.second));
     const double d = std::sqrt(CGAL::squared_distance(p, cp.first));
@@ -94,6 +99,61 @@ public:
   }
 
 private:
+  // A grid of cells marking the points within (largest - smallest size) / grading of a
+  // refined triangle (size below the largest): elsewhere size + grading * distance is at
+  // least the largest for every refined triangle, and any other gives the largest.  Cells
+  // are at least 1/64 of the refined triangles' extent, so the grid stays small
+  void mark_refined_neighbourhood()
+  {
+    double smallest = largest_;
+    CGAL::Bbox_3 box;
+    for(std::size_t f = 0; f < size_.size(); ++f)
+      if(size_[f] < largest_)
+      {
+        smallest = (std::min)(smallest, size_[f]);
+        box += (*triangles_)[f].bbox();
+      }
+    if(!(smallest < largest_)) return; // nothing refined: the largest size everywhere
+    const double reach = (largest_ - smallest) / grading_;
+    for(int d = 0; d < 3; ++d)
+    {
+      low_[d] = box.min(d) - reach;
+      const double extent = box.max(d) + reach - low_[d];
+      cell_ = (std::max)(cell_, extent / 64.);
+    }
+    for(int d = 0; d < 3; ++d)
+      dims_[d] = 1 + long((box.max(d) + reach - low_[d]) / cell_);
+    marked_.assign(std::size_t(dims_[0] * dims_[1] * dims_[2]), 0);
+    for(std::size_t f = 0; f < size_.size(); ++f)
+    {
+      if(!(size_[f] < largest_)) continue;
+      const CGAL::Bbox_3 b = (*triangles_)[f].bbox();
+      std::array<long, 3> lo, hi;
+      for(int d = 0; d < 3; ++d)
+      {
+        lo[d] = (std::max)(0L, long(std::floor((b.min(d) - reach - low_[d]) / cell_)));
+        hi[d] = (std::min)(dims_[d] - 1, long(std::floor((b.max(d) + reach - low_[d]) / cell_)));
+      }
+      for(long i = lo[0]; i <= hi[0]; ++i)
+        for(long j = lo[1]; j <= hi[1]; ++j)
+          for(long k = lo[2]; k <= hi[2]; ++k) marked_[std::size_t((i * dims_[1] + j) * dims_[2] + k)] = 1;
+    }
+  }
+
+  bool near_refined(const Point_3& p) const
+  {
+    if(marked_.empty()) return false;
+    const double x[3] = {p.x(), p.y(), p.z()};
+    long c[3];
+    for(int d = 0; d < 3; ++d)
+    {
+      const double t = std::floor((x[d] - low_[d]) / cell_);
+      if(!(t >= 0) || t >= double(dims_[d])) return false;
+      c[d] = long(t);
+    }
+    return marked_[std::size_t((c[0] * dims_[1] + c[1]) * dims_[2] + c[2])] != 0;
+  }
+
   // the distance from triangle f's centroid to the surface along its normal (side +1) or
   // against it (-1), counting only the triangles the ray meets nearly head on (a thin wall
   // or a gap has its two sides facing each other; a neighbour across a crease does not)
@@ -122,6 +182,10 @@ private:
   std::shared_ptr<std::vector<Triangle_3> > triangles_;
   std::shared_ptr<Tree> tree_;
   std::vector<double> size_;
+  // the grid of `mark_refined_neighbourhood()` (empty: nothing refined)
+  double low_[3] = {0, 0, 0}, cell_ = 0;
+  long dims_[3] = {0, 0, 0};
+  std::vector<char> marked_;
 };
 
 } // namespace internal
