@@ -10,11 +10,14 @@
 #include <CGAL/Hexahedral_meshing/surface_repair.h>
 #include <CGAL/Hexahedral_meshing/hex_quality.h>
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
+#include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
+#include <CGAL/Random.h>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace HM = CGAL::Hexahedral_meshing;
@@ -267,6 +270,42 @@ static void test_sizes_from_shape()
   HM_CHECK(info.smallest_tet_size < o.tet_size);
   HM_CHECK(info.smallest_tet_size >= o.minimum_tet_size);
   HM_CHECK(double(m.cells.size()) <= info.estimated_tets);
+  // the field answers without a query far from the refined triangles: the value of a
+  // nearest triangle (found by brute force) at points all over the bounding box
+  const CGAL::Bbox_3 bb = tri.bbox();
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  const HM::internal::Thickness_sizing sizing(tri, o.tet_size * diag, o.minimum_tet_size * diag);
+  HM_CHECK(sizing.smallest_size() < sizing.largest_size());
+  CGAL::Random rng(7);
+  int differ = 0, refined = 0;
+  for(int k = 0; k < 1500; ++k)
+  {
+    const Point_3 p(rng.get_double(bb.xmin(), bb.xmax()), rng.get_double(bb.ymin(), bb.ymax()),
+                    rng.get_double(bb.zmin(), bb.zmax()));
+    std::vector<double> d2(tri.triangles.size());
+    for(std::size_t f = 0; f < tri.triangles.size(); ++f)
+    {
+      const auto& t = tri.triangles[f];
+      d2[f] = CGAL::squared_distance(p, HM::Kernel::Triangle_3(tri.points[t[0]], tri.points[t[1]], tri.points[t[2]]));
+    }
+    const double best = *std::min_element(d2.begin(), d2.end());
+    // where the nearest point is a vertex or an edge, the triangles sharing it tie
+    double low = sizing.largest_size(), high = 0;
+    for(std::size_t f = 0; f < d2.size(); ++f)
+      if(d2[f] <= best * (1 + 1e-9) + 1e-30)
+      {
+        const double v = (std::min)(sizing.largest_size(), sizing.triangle_size(f) + sizing.grading() * std::sqrt(best));
+        low = (std::min)(low, v);
+        high = (std::max)(high, v);
+      }
+    refined += low < sizing.largest_size();
+    const double s = sizing(p);
+    differ += s < low - 1e-9 * diag || s > high + 1e-9 * diag;
+  }
+  std::cout << "triceratops sizing: " << refined << " of 1500 points below the largest size" << std::endl;
+  HM_CHECK(refined > 0);
+  HM_CHECK_EQ(differ, 0);
   o.maximum_tets = 0.5 * info.estimated_tets;
   HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
 }

@@ -76,6 +76,11 @@ public:
     return n;
   }
 
+  /// the size of triangle f (its thickness and gap, clamped)
+  double triangle_size(std::size_t f) const { return size_[f]; }
+  double grading() const { return grading_; }
+  double largest_size() const { return largest_; }
+
   /// the smallest size of a triangle (the finest part of the field)
   double smallest_size() const
   {
