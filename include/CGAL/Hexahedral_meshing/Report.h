@@ -12,12 +12,26 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
+namespace internal {
+
+// `x` with `digits` decimals, for the progress lines and the logs
+inline std::string fixed(double x, int digits)
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+} // namespace internal
 
 /// \ingroup PkgHexahedralMeshingRef
 /// Counts of the singularity graph (paper Table 1).

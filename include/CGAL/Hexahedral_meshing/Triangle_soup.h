@@ -12,6 +12,7 @@
 #include <CGAL/Bbox_3.h>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct Triangle_soup
     return b;
   }
   std::size_t number_of_triangles() const { return triangles.size(); }
+  /// the length of the bounding box's diagonal (0 without points)
+  double bbox_diagonal() const
+  {
+    if(points.empty()) return 0;
+    const CGAL::Bbox_3 b = bbox();
+    return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                     CGAL::square(b.zmax() - b.zmin()));
+  }
 };
 
 } // namespace Hexahedral_meshing

@@ -56,9 +56,10 @@ struct Tetrahedralization_options
   bool detect_features = true;
   /// refine a coarse tessellation of a smooth surface before meshing, until no two
   /// triangles that meet outside a feature curve turn by more than this (degrees): each
-  /// step splits every triangle in four and puts the new vertices on a curved patch through
-  /// the old ones (Phong tessellation), feature curves kept as creases.  The frames follow
-  /// the tet boundary's facets, which lie on these triangles.  0: the surface as given
+  /// step is one step of Loop subdivision, the feature curves (and edges sharper than 60
+  /// degrees) kept as creases; the result lies slightly inside the input's convex parts.
+  /// The frames follow the tet boundary's facets, which lie on these triangles.  0: the
+  /// surface as given
   double refinement_angle = 0.;
   /// at most this many refinement steps, and no step beyond `refinement_triangles`
   int refinement_steps = 3;

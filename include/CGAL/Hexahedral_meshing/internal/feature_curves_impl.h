@@ -8,77 +8,19 @@
 
 #include <CGAL/Hexahedral_meshing/feature_curves.h>
 #include <CGAL/Hexahedral_meshing/Error_code.h>
+#include <CGAL/Hexahedral_meshing/internal/surface_edges.h>
 #include <CGAL/Real_timer.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <map>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
-
-// The edges of a closed triangle surface with their two triangles and their turn
-struct Surface_edges
-{
-  std::vector<std::array<int, 2> > vertices; // a < b
-  std::vector<std::array<int, 2> > faces;    // the two triangles (-1 if missing)
-  std::vector<double> angle_deg;             // between the two triangles' normals
-  std::vector<double> turn;                  // signed: + convex, - concave (radians)
-};
-
-inline Vector_3 unit_normal(const Triangle_soup& s, int t)
-{
-  const auto& f = s.triangles[t];
-  const Vector_3 n = CGAL::cross_product(s.points[f[1]] - s.points[f[0]], s.points[f[2]] - s.points[f[0]]);
-  const double l = std::sqrt(n.squared_length());
-  return l > 0 ? n / l : n;
-}
-
-inline Surface_edges surface_edges(const Triangle_soup& s)
-{
-  Surface_edges E;
-  std::unordered_map<std::uint64_t, int> id;
-  id.reserve(s.triangles.size() * 2);
-  for(std::size_t t = 0; t < s.triangles.size(); ++t)
-    for(int k = 0; k < 3; ++k)
-    {
-      const int a = (std::min)(s.triangles[t][k], s.triangles[t][(k + 1) % 3]);
-      const int b = (std::max)(s.triangles[t][k], s.triangles[t][(k + 1) % 3]);
-      const std::uint64_t key = (std::uint64_t(a) << 32) | std::uint64_t(b);
-      auto it = id.emplace(key, int(E.vertices.size()));
-      if(it.second)
-      {
-        E.vertices.push_back({{a, b}});
-        E.faces.push_back({{int(t), -1}});
-      }
-      else
-        E.faces[it.first->second][1] = int(t);
-    }
-  const std::size_t ne = E.vertices.size();
-  E.angle_deg.assign(ne, 0.);
-  E.turn.assign(ne, 0.);
-  for(std::size_t e = 0; e < ne; ++e)
-  {
-    const int f0 = E.faces[e][0], f1 = E.faces[e][1];
-    if(f1 < 0) continue;
-    const Vector_3 n0 = unit_normal(s, f0), n1 = unit_normal(s, f1);
-    const double c = (std::max)(-1., (std::min)(1., n0 * n1));
-    E.angle_deg[e] = std::acos(c) * 180. / CGAL_PI;
-    // convex if the far vertex of the second triangle lies below the first one's plane
-    int far = -1;
-    for(int v : s.triangles[f1])
-      if(v != E.vertices[e][0] && v != E.vertices[e][1]) far = v;
-    const bool convex = n0 * (s.points[far] - s.points[E.vertices[e][0]]) <= 0;
-    E.turn[e] = (convex ? 1. : -1.) * std::acos(c);
-  }
-  return E;
-}
 
 // the distance from p to the segment ab if p lies beside it (its projection strictly
 // inside), else infinity: the edges beyond a segment's ends continue its curve, they do
@@ -246,10 +188,7 @@ CGAL_HM_INLINE std::vector<Feature_curve> detect_feature_curves(const Triangle_s
   Feature_curve_info local;
   Feature_curve_info& info = info_ptr ? *info_ptr : local;
   info = Feature_curve_info();
-  const CGAL::Bbox_3 bb = s.bbox();
-  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
-                                CGAL::square(bb.zmax() - bb.zmin()));
-  const double scale = o.scale > 0 ? o.scale : 0.05 * diag;
+  const double scale = o.scale > 0 ? o.scale : 0.05 * s.bbox_diagonal();
   const double minimum = o.minimum_length > 0 ? o.minimum_length : scale;
   const Surface_edges E = surface_edges(s);
   std::vector<char> candidate(E.vertices.size(), 0);

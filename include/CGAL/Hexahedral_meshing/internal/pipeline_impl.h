@@ -24,15 +24,6 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
 
-inline std::string fixed(double x, int digits)
-{
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << x;
-  return s.str();
-}
-
 // the map's figures in the report's details
 inline void report_map(Report& rep, const Map_info& mi, double hex_size)
 {

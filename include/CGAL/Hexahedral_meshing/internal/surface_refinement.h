@@ -18,6 +18,7 @@
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
 #include <CGAL/Hexahedral_meshing/feature_curves.h>
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
+#include <CGAL/Hexahedral_meshing/internal/surface_edges.h>
 
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_traits.h>
@@ -26,76 +27,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
-#include <sstream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
 
-inline std::string one_decimal(double x)
-{
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(1);
-  out << x;
-  return out.str();
-}
-
-inline std::uint64_t undirected_key(int a, int b)
-{
-  return (std::uint64_t((std::min)(a, b)) << 32) | std::uint64_t((std::max)(a, b));
-}
-
-// The edges of a triangle soup: per undirected edge its (up to two) triangles
-struct Refinement_edges
-{
-  std::unordered_map<std::uint64_t, int> id;
-  std::vector<std::array<int, 2> > vertices, faces;
-
-  explicit Refinement_edges(const Triangle_soup& s)
-  {
-    id.reserve(2 * s.triangles.size());
-    for(std::size_t t = 0; t < s.triangles.size(); ++t)
-      for(int k = 0; k < 3; ++k)
-      {
-        const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-        auto it = id.emplace(undirected_key(a, b), int(vertices.size()));
-        if(it.second)
-        {
-          vertices.push_back({{(std::min)(a, b), (std::max)(a, b)}});
-          faces.push_back({{int(t), -1}});
-        }
-        else
-          faces[it.first->second][1] = int(t);
-      }
-  }
-  int edge(int a, int b) const { return id.at(undirected_key(a, b)); }
-};
-
-inline Vector_3 area_normal(const Triangle_soup& s, int t)
-{
-  const auto& f = s.triangles[t];
-  return CGAL::cross_product(s.points[f[1]] - s.points[f[0]], s.points[f[2]] - s.points[f[0]]);
-}
-
-inline double angle_between_deg(const Vector_3& u, const Vector_3& v)
-{
-  const double l = std::sqrt(u.squared_length() * v.squared_length());
-  if(!(l > 0)) return 0;
-  return std::acos((std::max)(-1., (std::min)(1., (u * v) / l))) * 180. / CGAL_PI;
-}
-
 // the largest angle between the normals of two triangles sharing an edge that is not a crease
-inline double largest_smooth_turn_deg(const Triangle_soup& s, const Refinement_edges& E, const std::vector<char>& crease)
+inline double largest_smooth_turn_deg(const Surface_edges& E, const std::vector<char>& crease)
 {
   double largest = 0;
   for(std::size_t e = 0; e < E.vertices.size(); ++e)
-    if(!crease[e] && E.faces[e][1] >= 0)
-      largest = (std::max)(largest, angle_between_deg(area_normal(s, E.faces[e][0]), area_normal(s, E.faces[e][1])));
+    if(!crease[e] && E.faces[e][1] >= 0) largest = (std::max)(largest, E.angle_deg[e]);
   return largest;
 }
 
@@ -108,7 +52,7 @@ inline double largest_smooth_turn_deg(const Triangle_soup& s, const Refinement_e
 // becomes the creases of the result
 inline Triangle_soup refine_surface_once(const Triangle_soup& s, std::vector<char>& crease)
 {
-  const Refinement_edges E(s);
+  const Surface_edges E = surface_edges(s);
   const std::size_t nv = s.points.size();
   std::vector<std::vector<int> > neighbours(nv), crease_neighbours(nv);
   for(std::size_t e = 0; e < E.vertices.size(); ++e)
@@ -177,7 +121,7 @@ inline Triangle_soup refine_surface_once(const Triangle_soup& s, std::vector<cha
     r.triangles.push_back({{m20, m12, f[2]}});
     r.triangles.push_back({{m01, m12, m20}});
   }
-  const Refinement_edges R(r);
+  const Surface_edges R = surface_edges(r);
   crease.assign(R.vertices.size(), 0);
   for(std::uint64_t k : crease_keys) crease[R.id.at(k)] = 1;
   return r;
@@ -232,7 +176,7 @@ inline Triangle_soup refine_smooth_surface(const Triangle_soup& s, const std::ve
   Triangle_soup r = s;
   std::vector<char> crease;
   {
-    const Refinement_edges E(r);
+    const Surface_edges E = surface_edges(r);
     crease.assign(E.vertices.size(), 0);
     for(const Feature_curve& c : curves)
       if(c.status == Feature_curve::KEPT)
@@ -241,16 +185,14 @@ inline Triangle_soup refine_smooth_surface(const Triangle_soup& s, const std::ve
     // protect, a sliver's edge) is no facet of a smooth surface either: bending the
     // patches across it would fold them
     for(std::size_t e = 0; e < E.vertices.size(); ++e)
-      if(E.faces[e][1] >= 0 &&
-         angle_between_deg(area_normal(r, E.faces[e][0]), area_normal(r, E.faces[e][1])) > crease_angle_deg)
-        crease[e] = 1;
-    info.largest_turn_before_deg = info.largest_turn_after_deg = largest_smooth_turn_deg(r, E, crease);
+      if(E.faces[e][1] >= 0 && E.angle_deg[e] > crease_angle_deg) crease[e] = 1;
+    info.largest_turn_before_deg = info.largest_turn_after_deg = largest_smooth_turn_deg(E, crease);
   }
   while(info.steps < max_steps && info.largest_turn_after_deg > angle_deg && 4 * r.triangles.size() <= max_triangles)
   {
     r = refine_surface_once(r, crease);
     ++info.steps;
-    info.largest_turn_after_deg = largest_smooth_turn_deg(r, Refinement_edges(r), crease);
+    info.largest_turn_after_deg = largest_smooth_turn_deg(surface_edges(r), crease);
   }
   r.warnings = s.warnings;
   return r;

@@ -18,9 +18,6 @@
 #include <CGAL/alpha_wrap_3.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_triangle_primitive.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,18 +60,6 @@ inline Triangle_soup surface_mesh_to_soup(Surface_mesh& sm, const std::string& n
   }
   return s;
 }
-
-inline double soup_bbox_diagonal(const Triangle_soup& s)
-{
-  if(s.points.empty()) return 0;
-  const CGAL::Bbox_3 b = s.bbox();
-  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                   CGAL::square(b.zmax() - b.zmin()));
-}
-
-} // namespace internal
-
-namespace internal {
 
 inline bool surface_fails(Surface_check& r, Error_code c, const std::string& what)
 {
@@ -301,10 +286,6 @@ inline bool check_self_intersections(Triangle_soup& soup, Surface_check& r, bool
   return true;
 }
 
-} // namespace internal
-
-namespace internal {
-
 // the Alpha_wrap_3 envelope as a surface fit to tet-mesh: the wrap's triangles are long and
 // thin and its surface is creased wherever the alpha balls carved it, which the feature
 // detection would read as hundreds of creases.  Isotropic remeshing at the envelope edge
@@ -378,7 +359,7 @@ CGAL_HM_INLINE Triangle_soup repair_surface(const Triangle_soup& input, const Su
     note("repair: local removal of self-intersections did not succeed (" +
          (c2.ok() ? std::string("incomplete") : c2.problem) + "); wrapping");
   }
-  const double diag = internal::soup_bbox_diagonal(input);
+  const double diag = input.bbox_diagonal();
   const double alpha = o.wrap_alpha * diag, offset = o.wrap_offset * diag;
   std::vector<Point_3> pts(input.points.begin(), input.points.end());
   std::vector<std::array<std::size_t, 3> > faces;

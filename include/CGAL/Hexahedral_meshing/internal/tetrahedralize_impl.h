@@ -8,6 +8,7 @@
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_TETRAHEDRALIZE_IMPL_H
 
 #include <CGAL/Hexahedral_meshing/tetrahedralize.h>
+#include <CGAL/Hexahedral_meshing/Report.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
 #include <CGAL/Hexahedral_meshing/internal/surface_refinement.h>
 #include <CGAL/Hexahedral_meshing/memory_estimate.h>
@@ -18,7 +19,6 @@
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 
@@ -183,6 +183,15 @@ inline Tetrahedral_mesh repair_c3t3_manifoldness(Mesh_3_c3t3& c3t3, Tetrahedrali
   }
 }
 
+// the options of detect_feature_curves() for a surface of diagonal `diag`
+inline Feature_curve_options feature_curve_options_for(const Tetrahedralization_options& o, double diag)
+{
+  Feature_curve_options fo;
+  fo.feature_angle = o.feature_angle;
+  fo.scale = o.feature_scale * diag;
+  return fo;
+}
+
 // One Mesh_3 run on a surface that passed check_surface().  Throws MESHING_FAILED if the
 // result is not a valid manifold tet mesh with the surface's Euler characteristic.
 inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long euler,
@@ -195,9 +204,7 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
     sm.add_face(Mesh_3_surface::Vertex_index(t[0]), Mesh_3_surface::Vertex_index(t[1]),
                 Mesh_3_surface::Vertex_index(t[2]));
 
-  CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(sm);
-  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
-                                CGAL::square(bb.zmax() - bb.zmin()));
+  const double diag = soup.bbox_diagonal();
   const double size = o.tet_size * diag;
 
   CGAL::Random rng(o.random_seed);
@@ -206,10 +213,7 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   {
     // the package's own curves (creases, not the facets of a tessellated smooth surface),
     // given to Mesh_3 as polylines to protect
-    Feature_curve_options fo;
-    fo.feature_angle = o.feature_angle;
-    fo.scale = o.feature_scale * diag;
-    info.feature_curves = detect_feature_curves(soup, fo, &info.feature_curve_info);
+    info.feature_curves = detect_feature_curves(soup, feature_curve_options_for(o, diag), &info.feature_curve_info);
     std::vector<std::vector<Point_3> > polylines;
     for(const Feature_curve& c : info.feature_curves)
     {
@@ -282,9 +286,6 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   return m;
 }
 
-} // namespace internal
-
-namespace internal {
 // the repair's sizes follow the tet size: an envelope finer than the tets costs time and
 // keeps nothing the tets can show, a coarser one loses what they could.  At the default tet
 // size (0.03 of the diagonal) alpha is 1/150 and the offset 1/2000 of the diagonal
@@ -297,9 +298,6 @@ inline Surface_repair_options repair_options_for(const Tetrahedralization_option
   ro.envelope_edge_length = o.tet_size / 3.;
   return ro;
 }
-} // namespace internal
-
-namespace internal {
 
 // the surface refined where it is smooth and coarse (`refine_smooth_surface()`); `soup`
 // itself if nothing needs it, or if the refined surface fails the checks
@@ -309,17 +307,9 @@ inline Triangle_soup refined_surface(const Triangle_soup& soup, const Tetrahedra
   info.refinement_steps = 0;
   info.refinement_turn_before_deg = info.refinement_turn_after_deg = 0;
   if(!(o.refinement_angle > 0) || o.refinement_steps <= 0) return soup;
-  const CGAL::Bbox_3 bb = soup.bbox();
-  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
-                                CGAL::square(bb.zmax() - bb.zmin()));
+  const double diag = soup.bbox_diagonal();
   std::vector<Feature_curve> curves;
-  if(o.detect_features)
-  {
-    Feature_curve_options fo;
-    fo.feature_angle = o.feature_angle;
-    fo.scale = o.feature_scale * diag;
-    curves = detect_feature_curves(soup, fo);
-  }
+  if(o.detect_features) curves = detect_feature_curves(soup, feature_curve_options_for(o, diag));
   Surface_refinement r;
   Triangle_soup refined =
     refine_smooth_surface(soup, curves, o.refinement_angle, 60., o.refinement_steps, o.refinement_triangles, r);
@@ -329,8 +319,10 @@ inline Triangle_soup refined_surface(const Triangle_soup& soup, const Tetrahedra
   const Surface_check check = check_surface(refined);
   if(!check.ok() || check.euler_characteristic != info.surface.euler_characteristic)
   {
-    info.log.push_back("refinement: the refined surface fails the checks (" +
-                       (check.ok() ? std::string("another Euler characteristic") : check.problem) +
+    // the surface checks' advice (the repair option) is not for this surface: the input passed
+    const std::string problem = check.ok() ? std::string("another Euler characteristic")
+                                           : check.problem.substr(0, check.problem.find("; use"));
+    info.log.push_back("refinement: the refined surface fails the checks (" + problem +
                        "): the surface is meshed as given");
     return soup;
   }
@@ -339,7 +331,7 @@ inline Triangle_soup refined_surface(const Triangle_soup& soup, const Tetrahedra
   info.log.push_back("refinement: " + std::to_string(r.steps) + " steps, " + std::to_string(soup.triangles.size()) +
                      " -> " + std::to_string(refined.triangles.size()) +
                      " triangles; largest turn between neighbours off the feature curves " +
-                     one_decimal(r.largest_turn_before_deg) + " -> " + one_decimal(r.largest_turn_after_deg) +
+                     fixed(r.largest_turn_before_deg, 1) + " -> " + fixed(r.largest_turn_after_deg, 1) +
                      " deg; distance to the input: " + surface_distance(refined, soup, diag));
   refined.warnings.clear();
   return refined;
