@@ -39,7 +39,7 @@ END = "<!-- corpus table: end -->"
 # femur's sheets come within 1e-4 of the diagonal of each other, far below any tet size, so
 # only an envelope keeps a tet mesh's topology equal to its surface's
 NEEDS_REPAIR = {"elk", "bull", "camel", "femur"}
-SHAPES = ["cube", "box-with-hole", "cylinder", "torus", "ridge"]
+SHAPES = ["cube", "box-with-hole", "cylinder", "torus", "ridge", "bent-tube"]
 
 
 def models():

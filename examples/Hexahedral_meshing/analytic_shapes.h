@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Closed surfaces generated in code: cube, box with a square hole (genus 1), cylinder,
-// torus, a roof with a flat ridge: the `shape:NAME` inputs of hexmesh, and fixtures of the tests and the benchmark.
+// torus, a roof with a flat ridge, a bent tube: the `shape:NAME` inputs of hexmesh, and fixtures of the tests and the benchmark.
 // Not part of the library: they are meshed like any input surface.
 
 #ifndef HEXAHEDRAL_MESHING_EXAMPLES_ANALYTIC_SHAPES_H
@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Hexahedral_meshing {
@@ -146,6 +147,80 @@ inline Triangle_soup make_torus_surface(double R = 1., double r = 0.4, int nu = 
   return s;
 }
 
+// the surface of a bent tube: a tube of radius r along a path that rises by `straight`
+// along z, turns a quarter circle of radius R in the xz plane and runs `straight` along x,
+// closed by two half spheres; nu vertices around, ns rings along the path, nc rings per cap.
+// Its bend and its round caps make the frame field put short singular arches under the
+// caps at some tet sizes: a fixture for their removal
+inline Triangle_soup make_bent_tube_surface(double r = 0.12, double R = 0.3, double straight = 0.3, int nu = 40,
+                                            int ns = 60, int nc = 10)
+{
+  Triangle_soup s;
+  s.name = "bent-tube";
+  const double arc = 0.5 * CGAL_PI * R, length = 2 * straight + arc;
+  // the point and the unit tangent of the path at arc length t (y is normal to the bend)
+  auto path = [&](double t, std::array<double, 3>& p, std::array<double, 3>& d) {
+    if(t <= straight) { p = {{0., 0., t}}; d = {{0., 0., 1.}}; return; }
+    t -= straight;
+    if(t <= arc)
+    {
+      const double a = t / R;
+      p = {{R - R * std::cos(a), 0., straight + R * std::sin(a)}};
+      d = {{std::sin(a), 0., std::cos(a)}};
+      return;
+    }
+    p = {{R + t - arc, 0., straight + R}};
+    d = {{1., 0., 0.}};
+  };
+  // the rings: centre, tangent, radius
+  struct Ring { std::array<double, 3> c, d; double radius; };
+  std::vector<Ring> rings;
+  std::array<double, 3> p, d;
+  path(0., p, d);
+  for(int i = nc - 1; i > 0; --i)
+  {
+    const double a = 0.5 * CGAL_PI * i / nc;
+    rings.push_back({{{p[0] - d[0] * r * std::sin(a), p[1] - d[1] * r * std::sin(a), p[2] - d[2] * r * std::sin(a)}}, d, r * std::cos(a)});
+  }
+  for(int i = 0; i <= ns; ++i)
+  {
+    path(length * i / ns, p, d);
+    rings.push_back({p, d, r});
+  }
+  for(int i = 1; i < nc; ++i)
+  {
+    const double a = 0.5 * CGAL_PI * i / nc;
+    rings.push_back({{{p[0] + d[0] * r * std::sin(a), p[1] + d[1] * r * std::sin(a), p[2] + d[2] * r * std::sin(a)}}, d, r * std::cos(a)});
+  }
+  path(0., p, d);
+  s.points.emplace_back(p[0] - d[0] * r, p[1] - d[1] * r, p[2] - d[2] * r);
+  for(const Ring& g : rings)
+  {
+    // n = d x y and y span the plane of the ring
+    const std::array<double, 3> n = {{-g.d[2], 0., g.d[0]}};
+    for(int j = 0; j < nu; ++j)
+    {
+      const double t = 2 * CGAL_PI * j / nu, cs = g.radius * std::cos(t), sn = g.radius * std::sin(t);
+      s.points.emplace_back(g.c[0] + cs * n[0], g.c[1] + sn, g.c[2] + cs * n[2]);
+    }
+  }
+  path(length, p, d);
+  s.points.emplace_back(p[0] + d[0] * r, p[1] + d[1] * r, p[2] + d[2] * r);
+  const int last = int(s.points.size()) - 1, nr = int(rings.size());
+  auto id = [nu](int ring, int j) { return 1 + ring * nu + (j + nu) % nu; };
+  for(int j = 0; j < nu; ++j)
+  {
+    s.triangles.push_back({{0, id(0, j + 1), id(0, j)}});
+    s.triangles.push_back({{last, id(nr - 1, j), id(nr - 1, j + 1)}});
+    for(int i = 0; i + 1 < nr; ++i)
+    {
+      s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
+    }
+  }
+  return s;
+}
+
 // the surface of {0 <= x <= 1, -1 <= y <= 1, 0 <= z <= 1 - s(x) |y|}, s = tan of a half angle
 // varying linearly in x: a roof whose ridge (y = 0) is a crease of twice that angle between the
 // normals of its sides (by default from 52 degrees at x = 0 to 32 at x = 1, 42 on average: a
@@ -200,7 +275,8 @@ inline Triangle_soup make_ridge_surface(double half_angle0_deg = 26., double hal
   return s;
 }
 
-// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus", "ridge"), at its
+// the analytic shape called `name` ("cube", "box-with-hole", "cylinder", "torus", "ridge",
+// "bent-tube"), at its
 // default size; throws `Error(UNKNOWN_FORMAT)` for another name
 inline Triangle_soup make_analytic_shape(const std::string& name)
 {
@@ -209,7 +285,8 @@ inline Triangle_soup make_analytic_shape(const std::string& name)
   if(name == "cylinder") return make_cylinder_surface();
   if(name == "torus") return make_torus_surface();
   if(name == "ridge") return make_ridge_surface();
-  throw Error(UNKNOWN_FORMAT, "unknown analytic shape '" + name + "' (cube, box-with-hole, cylinder, torus, ridge)");
+  if(name == "bent-tube") return make_bent_tube_surface();
+  throw Error(UNKNOWN_FORMAT, "unknown analytic shape '" + name + "' (cube, box-with-hole, cylinder, torus, ridge, bent-tube)");
 }
 
 } // namespace Hexahedral_meshing

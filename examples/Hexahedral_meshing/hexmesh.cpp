@@ -41,7 +41,7 @@ const char* usage =
   "\n"
   "INPUT              surface (.off .obj .stl .ply), tet mesh (.mesh .vtk), or\n"
   "                   shape:cube, shape:box-with-hole, shape:cylinder, shape:torus,\n"
-  "                   shape:ridge;\n"
+  "                   shape:ridge, shape:bent-tube;\n"
   "                   default: data/fandisk.off\n"
   "  -o, --output P   output prefix (default: the input's name in the current directory);\n"
   "                   writes P.tets.mesh, P.singularities.vtk, P.hex.mesh, P.hex.vtk,\n"

@@ -1,6 +1,7 @@
 // Tests of the singularity correction: the atomic operation as a property,
 // hand-built configurations (a zigzag staircase, two crossing sheets that make a compound
-// edge, a compound loop that cannot be split), the corrected models, operation counts, and
+// edge, a compound loop that cannot be split, a line arching under the surface), the
+// corrected models, operation counts, and
 // the singularity graph update the fix steps use (against whole builds).
 
 #include "test_meshes.h"
@@ -443,6 +444,75 @@ static void test_drop_tangent_lines()
   HM_CHECK_EQ(HM::drop_tangent_lines(m), std::size_t(0)); // nothing left to drop
 }
 
+// An arch: the frames of the bottom layer of cells (0 <= z <= 1) turn about z, the normal of
+// the face z = 0, as a cross field with a +1/4 and a -1/4 singularity near (3, 4) and
+// (5, 4); above, they are constant.  So two lines leave the face z = 0 along its normal at
+// the two singularities and join one layer up, where they run across their axis: one line
+// whose two surface ends have opposite quarter turns, which no hex mesh has (a valence-3 line
+// ends at two valence-3 surface vertices).  The drop puts it on the face, where the pair
+// cancels.
+static void test_surface_arch()
+{
+  HM::Tetrahedral_mesh m = kuhn_cube(8);
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+  {
+    double x = 0, y = 0, z = 0;
+    for(int v : m.cells[c]) { x += m.points[v].x() / 4; y += m.points[v].y() / 4; z += m.points[v].z() / 4; }
+    if(z > 1) continue;
+    const double theta = 0.25 * (std::atan2(y - 4.4, x - 3.3) - std::atan2(y - 4.4, x - 4.7));
+    m.frames[c] = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  HM::compute_matchings(m);
+  const std::vector<char> boundary = HM::internal::boundary_vertex_flags(m);
+  const HM::Singularity_graph before = HM::compute_singularity_graph(m);
+  long interior_before = 0;
+  for(const HM::Singular_edge& e : before.edges) interior_before += !e.surface;
+  // the lines whose two ends are singular boundary vertices of opposite quarter turns
+  auto opposite_ends = [&](const HM::Singularity_graph& g) {
+    std::map<int, int> turns;
+    for(const HM::Singular_vertex& v : g.boundary_vertices) turns[v.vertex] = v.quarter_turns;
+    long n = 0;
+    for(const HM::Singular_polyline& pl : g.polylines)
+    {
+      const int a = pl.vertices.front(), b = pl.vertices.back();
+      n += !pl.surface && !pl.closed && boundary[a] && boundary[b] && turns.count(a) && turns.count(b) && turns[a] == -turns[b];
+    }
+    return n;
+  };
+  HM_CHECK_EQ(opposite_ends(before), 1L);
+  HM_CHECK(interior_before > 0);
+  HM_CHECK_EQ(before.counts().compound, 0L);
+  HM::Map_options mo;
+  mo.hex_edge_length = 2.;
+  HM::Map_info map_before, map_after;
+  HM::compute_integer_grid_map(m, before, mo, &map_before);
+  HM_CHECK(map_before.flipped_cells_continuous > 0); // the map folds around the arch
+  const std::size_t drops = HM::drop_tangent_lines(m);
+  const HM::Singularity_graph after = HM::compute_singularity_graph(m);
+  HM::compute_integer_grid_map(m, after, mo, &map_after);
+  long interior_after = 0;
+  for(const HM::Singular_edge& e : after.edges) interior_after += !e.surface;
+  std::cout << "arch: " << drops << " vertices moved, interior singular edges " << interior_before << " -> "
+            << interior_after << ", singular boundary vertices " << before.boundary_vertices.size() << " -> "
+            << after.boundary_vertices.size() << ", flipped cells of the continuous map "
+            << map_before.flipped_cells_continuous << " -> " << map_after.flipped_cells_continuous << std::endl;
+  HM_CHECK(drops > 0);
+  HM_CHECK_EQ(opposite_ends(after), 0L);
+  HM_CHECK_EQ(interior_after, 0L);
+  // the pair cancelled: the cube's eight corners are the only singular boundary vertices
+  HM_CHECK_EQ(after.boundary_vertices.size(), std::size_t(8));
+  for(const HM::Singular_vertex& v : after.boundary_vertices)
+    for(int d = 0; d < 3; ++d) HM_CHECK(m.points[v.vertex][d] == 0. || m.points[v.vertex][d] == 8.);
+  HM_CHECK_EQ(after.total_quarter_turns, before.total_quarter_turns);
+  HM_CHECK_EQ(after.counts().compound, 0L);
+  HM_CHECK_EQ(map_after.pinned_cells, 0L);
+  HM_CHECK_EQ(map_after.flipped_cells_continuous, 0L);
+  HM_CHECK_EQ(map_after.flipped_cells, 0L);
+  HM_CHECK(HM::check_tetrahedral_mesh(m).valid);
+  HM_CHECK(all_cells_positive(m));
+  HM_CHECK_EQ(HM::drop_tangent_lines(m), std::size_t(0)); // nothing left to drop
+}
+
 // The corpus model `handle` (a smooth genus-1 solid) gets fields whose line network has a
 // node on a smooth boundary vertex (two or more lines end there), which ties the lines to
 // that boundary plane in the map.  The correction moves such nodes one layer inward: afterwards no
@@ -812,6 +882,7 @@ int main()
   test_lift();
   test_push_nodes();
   test_drop_tangent_lines();
+  test_surface_arch();
   test_compound_loop();
   test_resmoothing_known_minimum();
   test_resmoothing_methods();

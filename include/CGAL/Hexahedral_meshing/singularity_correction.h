@@ -64,7 +64,8 @@ struct Correction_options
   /// cells between them in the map
   bool push_nodes = true;
   /// put on the surface the interior singular lines that run just under it from an end
-  /// whose axis is tangent to it (`drop_tangent_lines()`)
+  /// whose axis is tangent to it, and the arches whose two surface ends have opposite
+  /// quarter turns (`drop_tangent_lines()`)
   bool drop_lines = true;
   /// re-smooth the frames with the corrected matchings fixed (the paper's §5.4)
   bool resmooth = true;
@@ -170,7 +171,14 @@ CGAL_HM_INLINE std::size_t lift_singular_lines(Tetrahedral_mesh& mesh);
 /// moved across the fan of x to a path p v_1 ... q through vertices one layer nearer the
 /// surface that are on no singular edge and no feature (the fan sweep of the compound
 /// split, undone unless x ends up off the lines, the fan regular and the new path
-/// admissible).  Repeated until nothing moves; returns the number of vertices moved off.
+/// admissible).
+///
+/// The same is done with the arches: lines within two layers under the surface whose two
+/// surface ends are proper but of opposite quarter turns, as one line or as two lines of at
+/// most three edges from one node.  A valence-3 line ends at two valence-3 surface vertices
+/// (+1/4 each), a valence-5 line at two valence-5 ones, so such a line turns its axis across
+/// its direction under the surface and the map folds around it; on the surface the two ends
+/// cancel.  Repeated until nothing moves; returns the number of vertices moved off.
 CGAL_HM_INLINE std::size_t drop_tangent_lines(Tetrahedral_mesh& mesh);
 
 /// \ingroup PkgHexahedralMeshingRef

@@ -582,16 +582,62 @@ inline int interior_singular_edges_at(const Tetrahedral_mesh& m, const Vertex_ce
   return n;
 }
 
+// The arches: interior singular lines that leave the surface and come back to it within
+// `max_layer` layers, their two surface ends proper but of opposite quarter turns.  A line
+// of valence 3 has three hexes around it all along, so both its ends are valence-3 surface
+// vertices (+1/4); ends of opposite sign mean that its axis turns across its direction
+// under the surface, and the map folds around it.  An arch is one line between its two
+// ends, or two short lines (at most `max_stub_edges` edges) from one interior node.  Put
+// on the surface, the pair of ends cancels.  Returns indices into `g.polylines`
+inline std::set<std::size_t> surface_arches(const Singularity_graph& g, const std::vector<char>& boundary,
+                                            const std::vector<char>& proper, const std::vector<int>& layer,
+                                            int max_layer, std::size_t max_stub_edges = 3)
+{
+  std::map<int, int> turns;
+  for(const Singular_vertex& v : g.boundary_vertices) turns[v.vertex] = v.quarter_turns;
+  auto end_turns = [&](int v) { return boundary[v] && proper[v] ? turns[v] : 0; };
+  auto shallow = [&](const Singular_polyline& pl) {
+    for(int v : pl.vertices)
+      if(layer[v] > max_layer) return false;
+    return true;
+  };
+  std::set<std::size_t> arches;
+  // per interior vertex, the short lines from it to a proper surface end, with that end's turns
+  std::map<int, std::vector<std::pair<std::size_t, int> > > stubs;
+  for(std::size_t i = 0; i < g.polylines.size(); ++i)
+  {
+    const Singular_polyline& pl = g.polylines[i];
+    if(pl.surface || pl.closed || !shallow(pl)) continue;
+    const int a = pl.vertices.front(), b = pl.vertices.back();
+    const int ta = end_turns(a), tb = end_turns(b);
+    if(ta != 0 && ta == -tb) arches.insert(i);
+    if(pl.edges.size() > max_stub_edges) continue;
+    if(ta != 0 && !boundary[b]) stubs[b].push_back({i, ta});
+    if(tb != 0 && !boundary[a]) stubs[a].push_back({i, tb});
+  }
+  for(const auto& node : stubs)
+    for(std::size_t i = 0; i < node.second.size(); ++i)
+      for(std::size_t j = i + 1; j < node.second.size(); ++j)
+        if(node.second[i].second == -node.second[j].second)
+        {
+          arches.insert(node.second[i].first);
+          arches.insert(node.second[j].first);
+        }
+  return arches;
+}
+
 // drop_tangent_lines(), within a correction: the paper snaps near-surface singularities to
-// the surface; here only those the map would tie to a boundary plane.  Deeper parts of such
-// a line stay: a line that leaves the surface along the plane's sheet is meshable
+// the surface; here only those the map would tie to a boundary plane, and the arches (see
+// surface_arches()).  Deeper parts of a tied line stay: a line that leaves the surface along
+// the plane's sheet is meshable
 inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache)
 {
   // a drop only changes matchings: the surface, the features, the layers and the
   // vertex -> cells index stay what they are for the whole step
   const std::vector<char> boundary = boundary_vertex_flags(m);
   const std::vector<char> feature = feature_vertex_flags(m);
-  std::vector<int> layer;
+  const int max_layer = 2;
+  const std::vector<int> layer = boundary_layers(m);
   std::unique_ptr<Vertex_cell_index> index_ptr;
   std::size_t drops = 0;
   for(int pass = 0; pass < 100000; ++pass)
@@ -604,13 +650,16 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
     // along them (a node where two such lines meet takes the pair of the two)
     std::set<int> improper;
     const std::vector<int> network = line_networks(m, g, improper);
+    const std::set<std::size_t> arches = surface_arches(g, boundary, proper, layer, max_layer);
     std::map<int, std::vector<int> > along;
-    for(const Singular_polyline& pl : g.polylines)
+    for(std::size_t i = 0; i < g.polylines.size(); ++i)
     {
-      if(pl.surface || pl.closed || !improper.count(network[pl.vertices.front()])) continue;
+      const Singular_polyline& pl = g.polylines[i];
+      if(pl.surface || pl.closed) continue;
       bool tangent = false;
-      for(int v : {pl.vertices.front(), pl.vertices.back()}) tangent = tangent || (boundary[v] && !proper[v]);
-      if(!tangent) continue;
+      if(improper.count(network[pl.vertices.front()]))
+        for(int v : {pl.vertices.front(), pl.vertices.back()}) tangent = tangent || (boundary[v] && !proper[v]);
+      if(!tangent && !arches.count(i)) continue;
       const std::size_t n = pl.vertices.size();
       for(std::size_t k = 0; k < n; ++k)
       {
@@ -632,12 +681,8 @@ inline std::size_t drop_tangent_lines_step(Tetrahedral_mesh& m, Fix_state* cache
     {
       const int x = xa.first;
       if(touched.count(x)) continue;
-      if(!index_ptr)
-      {
-        index_ptr.reset(new Vertex_cell_index(m));
-        layer = boundary_layers(m);
-      }
-      if(layer[x] > 2) continue;
+      if(layer[x] > max_layer) continue;
+      if(!index_ptr) index_ptr.reset(new Vertex_cell_index(m));
       const Vertex_cell_index& index = *index_ptr;
       bool dropped = false;
       for(std::size_t a = 0; a < xa.second.size() && !dropped; ++a)
