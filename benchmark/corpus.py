@@ -2,7 +2,8 @@
 """The whole pipeline on every model: one table of where each one gets to.
 
 Usage: benchmark/corpus.py [--build BUILD] [--timeout S] [--models a,b,...] [--jobs N]
-                           [--results FILE] [--work DIR] [-- hexmesh options]
+                           [--results FILE] [--work DIR] [--tet-sizes S1,S2,...]
+                           [-- hexmesh options]
 
 Runs `hexmesh` at its default options (plus any options given after `--`) on every
 model of data/ and data/corpus/ (`--repair` for the models that need it) and on the
@@ -12,6 +13,12 @@ rounding, hexes, scaled Jacobian min / mean by VTK's Verdict (vtkMeshQuality, on
 written PREFIX.hex.vtk), Hausdorff distance, seconds, peak MiB, and the result or the
 reason the run stopped.  The table replaces the corpus section of benchmark/RESULTS.md
 (between its corpus markers), with the date, the machine and the command.
+
+With --tet-sizes, every model runs once per tet size instead, and the table says at which
+sizes it gives a valid mesh (else the flipped cells after rounding, or the stage that
+stopped it): a field's singular lines change with the tet mesh, so one run per model
+tells a change that helps from one that moved a model across its threshold by chance.
+That table replaces the robustness section of RESULTS.md (between its robustness markers).
 
 Needs a build (scripts/test.sh or scripts/demo.sh) and Debian's python3-vtk9; run it with
 /usr/bin/python3 if another python3 comes first in PATH.
@@ -34,6 +41,8 @@ from benchmark_common import machine  # benchmark/ is on the path when run as a 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = "<!-- corpus table: benchmark/corpus.py writes from here -->"
 END = "<!-- corpus table: end -->"
+SWEEP_BEGIN = "<!-- robustness table: benchmark/corpus.py --tet-sizes writes from here -->"
+SWEEP_END = "<!-- robustness table: end -->"
 
 # surfaces with self-intersections: refused without --repair (exit 2, the message says so);
 # femur's sheets come within 1e-4 of the diagonal of each other, far below any tet size, so
@@ -119,8 +128,8 @@ def fmt_int(x):
     return "-" if x is None else "%d" % x
 
 
-def one(name, path, a, work, extra):
-    prefix = os.path.join(work, name.replace("shape:", ""))
+def one(name, path, a, work, extra, tag=""):
+    prefix = os.path.join(work, name.replace("shape:", "") + tag)
     cmd = [a.hexmesh, path, "-o", prefix, "--quiet"] + extra
     if name in NEEDS_REPAIR:
         cmd.append("--repair")
@@ -177,11 +186,34 @@ def table(rows):
     return L
 
 
-def write_results(path, lines):
+def sweep_cell(r):
+    if r["result"] == "valid":
+        return "valid"
+    if r["flipped"] is not None:
+        return "%d flipped" % r["flipped"]
+    return r["result"].split(":")[0].replace("|", "/")
+
+
+def sweep_table(names, sizes, rows):
+    """rows[(name, size)]: one row per model, one column per tet size, and the count"""
+    L = ["| model | " + " | ".join("tet size %g" % s for s in sizes) + " | valid |",
+         "|---|" + "---|" * len(sizes) + "---|"]
+    total = 0
+    for n in names:
+        cells = [sweep_cell(rows[(n, s)]) for s in sizes]
+        k = sum(1 for c in cells if c == "valid")
+        total += k
+        L.append("| %s | %s | %d of %d |" % (n, " | ".join(cells), k, len(sizes)))
+    L.append("")
+    L.append("Valid: %d of %d runs." % (total, len(names) * len(sizes)))
+    return L
+
+
+def write_results(path, lines, begin=BEGIN, end=END):
     text = open(path).read() if os.path.exists(path) else ""
-    block = BEGIN + "\n" + "\n".join(lines) + "\n" + END
-    if BEGIN in text and END in text:
-        text = text[:text.index(BEGIN)] + block + text[text.index(END) + len(END):]
+    block = begin + "\n" + "\n".join(lines) + "\n" + end
+    if begin in text and end in text:
+        text = text[:text.index(begin)] + block + text[text.index(end) + len(end):]
     else:
         text = text.rstrip("\n") + "\n\n" + block + "\n"
     with open(path, "w") as f:
@@ -207,7 +239,9 @@ def main():
     ap.add_argument("--results", default=os.path.join(ROOT, "benchmark", "RESULTS.md"),
                     help="file whose corpus section is replaced ('' for none)")
     ap.add_argument("--work", default="", help="keep the outputs in this folder")
+    ap.add_argument("--tet-sizes", default="", help="comma-separated tet sizes: one run per model and size")
     a = ap.parse_args(argv)
+    sizes = [float(x) for x in a.tet_sizes.split(",")] if a.tet_sizes else []
     a.hexmesh = os.path.join(os.path.abspath(a.build), "bin", "hexmesh")
     if not os.access(a.hexmesh, os.X_OK):
         sys.exit("corpus.py: %s not found (build first: scripts/test.sh)" % a.hexmesh)
@@ -215,20 +249,23 @@ def main():
               or m[0] in a.models.split(",")]
     work = os.path.abspath(a.work or tempfile.mkdtemp(prefix="hm_corpus_"))
     os.makedirs(work, exist_ok=True)
-    rows = [None] * len(chosen)
+    runs = [(name, path, s) for name, path in chosen for s in sizes] if sizes else [(n, p, None) for n, p in chosen]
+    rows = [None] * len(runs)
     lock = threading.Lock()
-    queue = list(enumerate(chosen))
+    queue = list(enumerate(runs))
 
     def worker():
         while True:
             with lock:
                 if not queue:
                     return
-                k, (name, path) = queue.pop(0)
-            rows[k] = one(name, path, a, work, extra)
+                k, (name, path, size) = queue.pop(0)
+            more = ["--tet-size", "%g" % size] if size is not None else []
+            rows[k] = one(name, path, a, work, extra + more, "" if size is None else "_%g" % size)
             with lock:
                 r = rows[k]
-                print("%-16s %6.1f s  %s" % (name, r["seconds"], r["result"]), file=sys.stderr, flush=True)
+                print("%-16s %-8s %6.1f s  %s" % (name, "" if size is None else "%g" % size, r["seconds"], r["result"]),
+                      file=sys.stderr, flush=True)
 
     threads = [threading.Thread(target=worker) for _ in range(max(1, a.jobs))]
     for t in threads:
@@ -236,8 +273,27 @@ def main():
     for t in threads:
         t.join()
     # the options that change results (not where the build or the outputs are)
-    shown = ["--timeout %g" % a.timeout] + (["--models " + a.models] if a.models else [])
+    shown = ["--timeout %g" % a.timeout] + (["--models " + a.models] if a.models else []) + \
+        (["--tet-sizes " + a.tet_sizes] if sizes else [])
     command = "benchmark/corpus.py " + " ".join(shown) + (" -- " + " ".join(extra) if extra else "")
+    if sizes:
+        by_run = {(name, size): rows[k] for k, (name, _, size) in enumerate(runs)}
+        names = [n for n, _ in chosen]
+        L = ["## Robustness: every model at several tet sizes", "",
+             "- date: %s; command: `%s` (time limit %d s per run, %d at once)" % (
+                 datetime.date.today().isoformat(), command, a.timeout, max(1, a.jobs)),
+             "- machine: %s; `build/` (-O2, assertions on)" % machine(),
+             "- per run: valid, or the cells flipped in parameter space after rounding, or the stage that "
+             "stopped it; the other options at their defaults.", ""]
+        L += sweep_table([n + (" (`--repair`)" if n in NEEDS_REPAIR else "") for n in names], sizes,
+                         {(n + (" (`--repair`)" if n in NEEDS_REPAIR else ""), s): r for (n, s), r in by_run.items()})
+        print("\n".join(L))
+        if a.results:
+            write_results(a.results, L, SWEEP_BEGIN, SWEEP_END)
+            print("corpus.py: wrote the robustness section of %s" % a.results, file=sys.stderr)
+        if not a.work:
+            shutil.rmtree(work)
+        return
     L = ["## Corpus: every model at the default options", "",
          "- date: %s; command: `%s` (time limit %d s per model, %d at once)" % (
              datetime.date.today().isoformat(), command, a.timeout, max(1, a.jobs)),
