@@ -4,6 +4,7 @@
 // determinism.
 
 #include "test_support.h"
+#include "test_meshes.h"
 
 #include <CGAL/Hexahedral_meshing/frame_field.h>
 #include <CGAL/Hexahedral_meshing/singularity_graph.h>
@@ -500,6 +501,34 @@ static void test_flat_crease()
             << plain_switching << " switching" << std::endl;
 }
 
+// The first diffusion length: a third of the inscribed radius (the largest distance from the
+// boundary to a vertex along the tet edges), at most a tenth of the diagonal
+static void test_first_diffusion_length()
+{
+  // the cube [0,8]^3 of Kuhn tets: its centre vertex is 4 edges of length 1 from a face
+  HM::Tetrahedral_mesh cube = hm_test::kuhn_cube(8);
+  HM::Frame_field_info info;
+  HM::compute_frame_field(cube, HM::Frame_field_options(), &info);
+  const double diagonal = 8 * std::sqrt(3.);
+  HM_CHECK(std::abs(info.inscribed_radius - 4 / diagonal) < 1e-12);
+  HM_CHECK(std::abs(info.first_diffusion_length - 0.34 * 4 / diagonal) < 1e-12);
+  // the torus's tube (radius 0.4 of a diagonal of 4.04): well below a tenth
+  HM::Tetrahedral_mesh torus = mesh_of(HM::make_torus_surface(), 0.04);
+  HM::compute_frame_field(torus, HM::Frame_field_options(), &info);
+  std::cout << "first diffusion length: cube " << 0.34 * 4 / diagonal << ", torus " << info.first_diffusion_length
+            << " (inscribed radius " << info.inscribed_radius << ")" << std::endl;
+  HM_CHECK(info.inscribed_radius > 0.06 && info.inscribed_radius < 0.11);
+  HM_CHECK(std::abs(info.first_diffusion_length - 0.34 * info.inscribed_radius) < 1e-12);
+  // 0: a tenth of the diagonal, whatever the shape; a negative fraction is refused
+  HM::Frame_field_options tenth;
+  tenth.diffusion_start = 0;
+  HM::compute_frame_field(torus, tenth, &info);
+  HM_CHECK(std::abs(info.first_diffusion_length - 0.1) < 1e-12);
+  HM::Frame_field_options bad;
+  bad.diffusion_start = -1;
+  HM_CHECK_THROWS(HM::compute_frame_field(torus, bad, &info), HM::INVALID_ARGUMENT);
+}
+
 int main()
 {
   test_spherical_harmonics();
@@ -508,5 +537,6 @@ int main()
   test_models();
   test_user_frames();
   test_flat_crease();
+  test_first_diffusion_length();
   return hm_test::finish("test_frame_field");
 }

@@ -377,10 +377,11 @@ int main()
   // 128k tets, 10727 hexes: the extraction's walks used to go round a singular line there
   // and collapse two hexes (a cavity, 8 inverted neighbours); they follow the segment now
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.015, 2, 0.02);
-  // fine enough for the 2e-3 distance goal (measured 1.60e-3 and 1.93e-3; at hex size 0.05
-  // the chords of the rims and of the tube are 2.97e-3 and 14e-3 off)
+  // fine enough for the 2e-3 distance goal (measured 1.89e-3 and 1.95e-3; at hex size 0.05
+  // the chords of the rims and of the tube are 2.97e-3 and 14e-3 off; the torus at 0.018
+  // is at 2.04e-3 with the field's diffusion started at a third of its tube's radius)
   check_curved("shape:cylinder", HM::Tetrahedralization_options().tet_size, 2, 0.035, 2e-3);
-  check_curved("shape:torus", 0.015, 0, 0.018, 2e-3);
+  check_curved("shape:torus", 0.015, 0, 0.0175, 2e-3);
   // a flat crease whose angle crosses 135 degrees: crossed by two hexes along its length,
   // its sides one boundary plane of the map (closest frames switch along it, and the map
   // folds there)

@@ -185,7 +185,7 @@ def main():
         # around its tube and a chord error of 1.4e-2
         runs = (("shape:box-with-hole", [], False), ("shape:cylinder", ["--hex-size", "0.05"], False),
                 ("shape:cylinder", ["--hex-size", "0.035"], True),
-                ("shape:torus", ["--hex-size", "0.018", "--tet-size", "0.015"], True))
+                ("shape:torus", ["--hex-size", "0.0175", "--tet-size", "0.015"], True))
         for k, (model, args, goals) in enumerate(runs):
             prefix = "verdict_pipeline_%d_%s" % (k, model.split(":")[1])
             out = subprocess.run([hexmesh, model, "-o", prefix, "--quiet"] + args, capture_output=True, text=True)

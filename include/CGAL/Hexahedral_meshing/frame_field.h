@@ -24,11 +24,16 @@ namespace Hexahedral_meshing {
 struct Frame_field_options
 {
   /// diffusion-and-projection steps after the linear solve (0: none).  Each step diffuses
-  /// the projected field (an implicit heat step, its length shrinking from 1/10 of the
-  /// diagonal to two cells) and projects it back to frames.  They move the singular lines
-  /// to where the integer-grid map can follow them (the manual's "Frame Field" gives the
-  /// flipped map cells with and without them).
+  /// the projected field (an implicit heat step, its length shrinking from the first
+  /// diffusion length to two cells) and projects it back to frames.  They move the singular
+  /// lines to where the integer-grid map can follow them (the manual's "Frame Field" gives
+  /// the flipped map cells with and without them).
   int diffusion_steps = 16;
+  /// the first diffusion length, as a fraction of the solid's inscribed radius (the largest
+  /// distance from the boundary to a vertex, along the tet edges), and never more than 1/10
+  /// of the bounding-box diagonal; 0: 1/10 of the diagonal.  A round part thinner than that
+  /// tenth (a tube) is diffused over its own width, not over its neighbours'
+  double diffusion_start = 0.34;
   /// sweeps of the nonlinear refinement (smoothness over rotations, constraints exact)
   int smoothing_iterations = 8;
   /// weight of the boundary and feature alignment in the linear initialisation
@@ -62,6 +67,9 @@ struct Frame_field_info
   double energy_linear = 0, energy = 0;
   /// the energy after the diffusion steps (equal to `energy_linear` without them)
   double energy_diffusion = 0;
+  /// the first diffusion length and the inscribed radius it came from, relative to the
+  /// bounding-box diagonal (`Frame_field_options::diffusion_start`)
+  double first_diffusion_length = 0, inscribed_radius = 0;
   /// angle between each boundary facet normal and the closest axis of its cell (degrees)
   double misalignment_mean_deg = 0, misalignment_max_deg = 0;
   double seconds = 0, seconds_linear = 0, seconds_smoothing = 0;

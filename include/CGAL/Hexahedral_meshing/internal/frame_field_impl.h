@@ -17,6 +17,9 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -419,11 +422,53 @@ void project_frames(Tetrahedral_mesh& m, const Frame_constraints& k, const std::
   }
 }
 
+// the largest distance from the boundary to a vertex, along the edges of the cells (at most
+// a few percent above the Euclidean one on a Delaunay mesh): the solid's inscribed radius
+inline double inscribed_radius(const Tetrahedral_mesh& m)
+{
+  const std::size_t nv = m.points.size();
+  std::vector<std::vector<std::pair<int, double> > > adjacent(nv);
+  for(const auto& t : m.cells)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+      {
+        const double length = std::sqrt(CGAL::squared_distance(m.points[t[i]], m.points[t[j]]));
+        adjacent[t[i]].push_back({t[j], length});
+        adjacent[t[j]].push_back({t[i], length});
+      }
+  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
+  typedef std::pair<double, int> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(std::size_t c = 0; c < m.cells.size(); ++c)
+    for(int i = 0; i < 4; ++i)
+      if(m.neighbors[c][i] < 0)
+        for(int v : m.facet(int(c), i))
+          if(distance[v] > 0) { distance[v] = 0; queue.push({0., v}); }
+  double radius = 0;
+  while(!queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    if(top.first > distance[top.second]) continue;
+    radius = (std::max)(radius, top.first);
+    for(const auto& e : adjacent[top.second])
+      if(top.first + e.second < distance[e.first])
+      {
+        distance[e.first] = top.first + e.second;
+        queue.push({distance[e.first], e.first});
+      }
+  }
+  return radius;
+}
+
 // diffusion and projection (MBO): the linear solution shrinks toward 0 where the boundary
 // frames disagree, and projecting it puts singularities where it is small.  Diffusing the
-// projected frames for a time tau and projecting again, tau shrinking from a tenth of the
-// diagonal squared to a few cells, lets the frames' own structure (unit-norm frames)
-// rather than the linear solution's decay decide
+// projected frames for a time tau and projecting again, tau shrinking from a first length
+// to a few cells, lets the frames' own structure (unit-norm frames) rather than the linear
+// solution's decay decide.  The first length: a tenth of the diagonal made the sphere
+// mappable, but across a tube thinner than that it mixes frames from beyond the tube's
+// walls and leaves the tube's lines to chance (the torus meshed at two of four tet sizes,
+// four of four with a third of its inscribed radius)
 inline void diffuse_frames(Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_constraints& k,
                            Frame_field_system& S, const Frame_field_options& o, std::vector<SH9>& x,
                            std::vector<SH9>& q, Frame_field_info& info)
@@ -433,7 +478,15 @@ inline void diffuse_frames(Tetrahedral_mesh& m, const Frame_geometry& g, const F
   for(std::size_t c = 0; c < n; ++c) mean_scale += g.scale[c];
   mean_scale /= double(n);
   const double diagonal = m.bbox_diagonal();
-  const double l0 = 0.1 * diagonal, l1 = 2 * mean_scale;
+  double l0 = 0.1 * diagonal;
+  if(o.diffusion_start > 0 && o.diffusion_steps > 0)
+  {
+    const double radius = inscribed_radius(m);
+    l0 = (std::min)(l0, o.diffusion_start * radius);
+    info.inscribed_radius = radius / diagonal;
+  }
+  info.first_diffusion_length = l0 / diagonal;
+  const double l1 = 2 * mean_scale;
   S.mass = 1;
   // each step is followed by a projection: a loose solve is enough
   const double tolerance = (std::max)(o.cg_tolerance, 1e-3);
@@ -498,6 +551,8 @@ CGAL_HM_INLINE void compute_frame_field(Tetrahedral_mesh& m, const Frame_field_o
   if(!(o.boundary_weight > 0)) throw Error(INVALID_ARGUMENT, "compute_frame_field: boundary weight must be positive");
   if(o.smoothing_iterations < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of iterations");
   if(o.diffusion_steps < 0) throw Error(INVALID_ARGUMENT, "compute_frame_field: negative number of diffusion steps");
+  if(!(o.diffusion_start >= 0) || !std::isfinite(o.diffusion_start))
+    throw Error(INVALID_ARGUMENT, "compute_frame_field: diffusion_start must be a finite number >= 0");
   const Frame_geometry g(m);
   m.two_hex_feature_edges.clear();
   Feature_normals normals; // the normals of the two sides of every feature edge

@@ -60,6 +60,8 @@ inline Report_figures figures_of(const Frame_field_info& f)
   return {{"field_energy_linear", f.energy_linear},
           {"field_energy", f.energy},
           {"field_energy_diffusion", f.energy_diffusion},
+          {"field_first_diffusion_length", f.first_diffusion_length},
+          {"field_inscribed_radius", f.inscribed_radius},
           {"field_misalignment_mean_deg", f.misalignment_mean_deg},
           {"field_misalignment_max_deg", f.misalignment_max_deg},
           {"field_cg_iterations", double(f.cg_iterations)},
