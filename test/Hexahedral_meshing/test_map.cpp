@@ -745,6 +745,29 @@ static void test_boundary_spanning_splits()
   HM_CHECK_EQ(HM::split_boundary_spanning_edges(p.mesh, g), std::size_t(0));
 }
 
+// A map whose least-squares solution has zero signed volume: its constraints fold every map
+// they allow onto itself, so the untangling and the repairs are skipped (the corpus's star,
+// whose crease labels admit no hex layout, spent 16 s on them and stayed collapsed).  The
+// flag must agree with the volumes; where it is set nothing may have run
+static void test_collapsed_map_skips_repairs()
+{
+  HM::Pipeline_options o;
+  o.stop_after = HM::STAGE_MAP;
+  const HM::Pipeline_result r = HM::run_pipeline(HM::IO::read_surface(std::string(HM_DATA_DIR) + "/corpus/star.off"), o);
+  const HM::Map_info& mi = r.map_info;
+  HM_CHECK(mi.target_volume > 0);
+  HM_CHECK_EQ(mi.collapsed, std::abs(mi.continuous_volume) < 1e-9 * mi.target_volume);
+  std::cout << "star: continuous volume " << mi.continuous_volume << " of " << mi.target_volume
+            << (mi.collapsed ? ", collapsed: no repair ran" : ", not collapsed: the property does not apply") << std::endl;
+  if(!mi.collapsed) return;
+  HM_CHECK_EQ(mi.continuous_untangling_iterations, 0L);
+  HM_CHECK_EQ(mi.untangling_iterations, 0L);
+  HM_CHECK_EQ(mi.stiffening_rounds, 0L);
+  HM_CHECK_EQ(mi.integer_search_moves, 0L);
+  HM_CHECK_EQ(mi.flipped_cells_untangled, mi.flipped_cells_continuous);
+  HM_CHECK(mi.flipped_cells + mi.degenerate_cells > 0); // a map of zero volume is never valid
+}
+
 int main()
 {
   test_fold_sites();
@@ -759,5 +782,6 @@ int main()
   test_cube_affine();
   test_synthetic_fields();
   test_models();
+  test_collapsed_map_skips_repairs();
   return hm_test::finish("test_map");
 }

@@ -175,6 +175,10 @@ struct Map_info
   /// its untangling, and the untangling's L-BFGS iterations (0 if it did not run)
   double continuous_min_det = 0, untangled_min_det = 0;
   long continuous_untangling_iterations = 0;
+  /// the continuous map's signed volume is zero up to rounding (below 1e-9 of
+  /// `target_volume`): its constraints admit only maps folded onto themselves, and the
+  /// untangling and the repairs, which keep every constraint, are skipped
+  bool collapsed = false;
   /// where the continuous map still folds (after its untangling if it ran): the largest
   /// clusters of its flipped cells, largest first, at most 5
   std::vector<Map_fold> folds;

@@ -203,7 +203,7 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // (stiffening, integer search, untangling: nearly all of a failing map's time) are
   // skipped and the rounded map is the result.  Pinned cells without such a line (a tet
   // with its four corners on one patch) are flat but need not flip anything: the repairs run
-  const bool repairs = info.pinning_lines == 0 || options.repair_when_pinned;
+  bool repairs = info.pinning_lines == 0 || options.repair_when_pinned;
   info.seconds_elimination = timer.time();
   timer.reset();
 
@@ -220,6 +220,11 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   signed_volumes(E, best.par, info.continuous_volume, info.target_volume);
   info.flipped_cells_untangled = info.flipped_cells_continuous;
   info.degenerate_cells_untangled = info.degenerate_cells_continuous;
+  // a least-squares map of exactly zero signed volume: the constraints fold every map they
+  // allow onto itself (star's crease labels, femur's envelope), which no repair changes; they
+  // took 15 s of the 21 of such a run and left it collapsed
+  info.collapsed = info.target_volume > 0 && std::abs(info.continuous_volume) < 1e-9 * info.target_volume;
+  if(info.collapsed) repairs = false;
   if(options.untangle_continuous && repairs && info.flipped_cells_continuous > 0 && options.untangling_iterations > 0)
   {
     Map_candidate u;

@@ -98,6 +98,7 @@ inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mes
         << 100. * mi.continuous_volume / mi.target_volume
         << "%), so its constraints (transitions, boundary planes, singular lines) leave it no room: the "
            "singularity graph is not meshable as a whole, not only at a local fold";
+    if(mi.collapsed) out << " (its volume is zero: no untangling or repair was tried)";
     collapse = out.str();
   }
   if(mi.pinning_lines > 0 && !repair_when_pinned)

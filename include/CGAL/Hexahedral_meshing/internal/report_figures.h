@@ -144,6 +144,7 @@ inline Report_figures figures_of(const Map_info& mi)
           {"map_energy", mi.energy},
           {"map_parameter_volume", mi.parameter_volume},
           {"map_continuous_volume", mi.continuous_volume},
+          {"map_collapsed", mi.collapsed ? 1. : 0.},
           {"map_target_volume", mi.target_volume},
           {"map_factor_seconds", mi.seconds_factor},
           {"map_assembly_seconds", mi.seconds_assembly},
