@@ -203,7 +203,8 @@ def sweep_table(names, sizes, rows):
         cells = [sweep_cell(rows[(n, s)]) for s in sizes]
         k = sum(1 for c in cells if c == "valid")
         total += k
-        L.append("| %s | %s | %d of %d |" % (n, " | ".join(cells), k, len(sizes)))
+        L.append("| %s | %s | %d of %d |" % (n + (" (`--repair`)" if n in NEEDS_REPAIR else ""), " | ".join(cells),
+                                             k, len(sizes)))
     L.append("")
     L.append("Valid: %d of %d runs." % (total, len(names) * len(sizes)))
     return L
@@ -285,8 +286,7 @@ def main():
              "- machine: %s; `build/` (-O2, assertions on)" % machine(),
              "- per run: valid, or the cells flipped in parameter space after rounding, or the stage that "
              "stopped it; the other options at their defaults.", ""]
-        L += sweep_table([n + (" (`--repair`)" if n in NEEDS_REPAIR else "") for n in names], sizes,
-                         {(n + (" (`--repair`)" if n in NEEDS_REPAIR else ""), s): r for (n, s), r in by_run.items()})
+        L += sweep_table(names, sizes, by_run)
         print("\n".join(L))
         if a.results:
             write_results(a.results, L, SWEEP_BEGIN, SWEEP_END)

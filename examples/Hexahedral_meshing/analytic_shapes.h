@@ -176,22 +176,19 @@ inline Triangle_soup make_bent_tube_surface(double r = 0.12, double R = 0.3, dou
   struct Ring { std::array<double, 3> c, d; double radius; };
   std::vector<Ring> rings;
   std::array<double, 3> p, d;
+  // a cap's ring at angle a from the path's end, `side` -1 before its start, +1 after its end
+  auto cap_ring = [&](double a, double side) {
+    const double h = side * r * std::sin(a);
+    rings.push_back({{{p[0] + d[0] * h, p[1] + d[1] * h, p[2] + d[2] * h}}, d, r * std::cos(a)});
+  };
   path(0., p, d);
-  for(int i = nc - 1; i > 0; --i)
-  {
-    const double a = 0.5 * CGAL_PI * i / nc;
-    rings.push_back({{{p[0] - d[0] * r * std::sin(a), p[1] - d[1] * r * std::sin(a), p[2] - d[2] * r * std::sin(a)}}, d, r * std::cos(a)});
-  }
+  for(int i = nc - 1; i > 0; --i) cap_ring(0.5 * CGAL_PI * i / nc, -1.);
   for(int i = 0; i <= ns; ++i)
   {
     path(length * i / ns, p, d);
     rings.push_back({p, d, r});
   }
-  for(int i = 1; i < nc; ++i)
-  {
-    const double a = 0.5 * CGAL_PI * i / nc;
-    rings.push_back({{{p[0] + d[0] * r * std::sin(a), p[1] + d[1] * r * std::sin(a), p[2] + d[2] * r * std::sin(a)}}, d, r * std::cos(a)});
-  }
+  for(int i = 1; i < nc; ++i) cap_ring(0.5 * CGAL_PI * i / nc, 1.);
   path(0., p, d);
   s.points.emplace_back(p[0] - d[0] * r, p[1] - d[1] * r, p[2] - d[2] * r);
   for(const Ring& g : rings)

@@ -422,8 +422,8 @@ void project_frames(Tetrahedral_mesh& m, const Frame_constraints& k, const std::
   }
 }
 
-// the largest distance from the boundary to a vertex, along the edges of the cells (at most
-// a few percent above the Euclidean one on a Delaunay mesh): the solid's inscribed radius
+// the largest distance from the boundary to a vertex, along the edges of the cells (a path of
+// edges, so somewhat above the Euclidean distance): the solid's inscribed radius
 inline double inscribed_radius(const Tetrahedral_mesh& m)
 {
   const std::size_t nv = m.points.size();
@@ -467,8 +467,8 @@ inline double inscribed_radius(const Tetrahedral_mesh& m)
 // to a few cells, lets the frames' own structure (unit-norm frames) rather than the linear
 // solution's decay decide.  The first length: a tenth of the diagonal made the sphere
 // mappable, but across a tube thinner than that it mixes frames from beyond the tube's
-// walls and leaves the tube's lines to chance (the torus meshed at two of four tet sizes,
-// four of four with a third of its inscribed radius)
+// walls and leaves where the tube's lines go to the tet mesh; a third of the inscribed
+// radius keeps the sphere's tenth and diffuses a tube over its own width
 inline void diffuse_frames(Tetrahedral_mesh& m, const Frame_geometry& g, const Frame_constraints& k,
                            Frame_field_system& S, const Frame_field_options& o, std::vector<SH9>& x,
                            std::vector<SH9>& q, Frame_field_info& info)

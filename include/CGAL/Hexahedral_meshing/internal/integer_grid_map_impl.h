@@ -221,8 +221,8 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   info.flipped_cells_untangled = info.flipped_cells_continuous;
   info.degenerate_cells_untangled = info.degenerate_cells_continuous;
   // a least-squares map of exactly zero signed volume: the constraints fold every map they
-  // allow onto itself (star's crease labels, femur's envelope), which no repair changes; they
-  // took 15 s of the 21 of such a run and left it collapsed
+  // allow onto itself (star's crease labels, femur's envelope), and the repairs, which keep
+  // every constraint, cannot unfold it: they would only spend the run's time
   info.collapsed = info.target_volume > 0 && std::abs(info.continuous_volume) < 1e-9 * info.target_volume;
   if(info.collapsed) repairs = false;
   if(options.untangle_continuous && repairs && info.flipped_cells_continuous > 0 && options.untangling_iterations > 0)
