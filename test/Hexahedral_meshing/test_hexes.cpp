@@ -371,6 +371,9 @@ int main()
   test_one_call();
   test_thin_plate();
   check_curved("shape:torus", 0.03, 0);
+  // its tube 5 tets across at 0.04: the frame field put a line twice round it (no hex mesh
+  // has that) until the sizes from the shape gave the tube eight tets across
+  check_curved("shape:torus", 0.04, 0);
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", 0.04, 2);
   // the default tet size: one flipped map cell until separate_singular_lines()
   check_curved(std::string(HM_DATA_DIR) + "/sphere.off", HM::Tetrahedralization_options().tet_size, 2);

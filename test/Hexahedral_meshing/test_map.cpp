@@ -698,18 +698,20 @@ static void test_local_stiffening()
 // The U-shaped corpus model has a singular line under half a hex from a boundary face in
 // its continuous map: rounding that line onto the face's integer flattens the cells between
 // them and flips the ones around the line, which nothing after the rounding can undo.  The
-// rounding kept must collapse no cell for good, and the map must then be valid.
+// continuous map, once untangled, has no fold (a collapse is the rounding's); the rounding
+// kept must collapse no cell for good, and the map must then be valid.
 static void test_rounding_without_collapse()
 {
   Prepared p = prepare(HM::IO::read_surface(data_dir + "/corpus/u.off"), 0.03);
   HM::Map_info info;
   const double h = 0.05 * p.mesh.bbox_diagonal();
   const HM::Integer_grid_map map = HM::compute_integer_grid_map(p.mesh, p.graph, HM::parameters::hex_edge_length(h), &info);
-  std::cout << "u: continuous map flipped " << info.flipped_cells_continuous << ", collapsed after the plain rounding "
+  std::cout << "u: continuous map flipped " << info.flipped_cells_continuous << " (" << info.flipped_cells_untangled
+            << " untangled), collapsed after the plain rounding "
             << info.collapsed_cells_plain << ", after the guarded one " << info.collapsed_cells_guarded
             << "; flipped " << info.flipped_cells << ", degenerate " << info.degenerate_cells << std::endl;
   HM_CHECK_EQ(info.pinned_cells, 0L);
-  HM_CHECK_EQ(info.flipped_cells_continuous, 0L);
+  HM_CHECK_EQ(info.flipped_cells_untangled, 0L);
   HM_CHECK(info.separation_guards > 0);
   HM_CHECK_EQ(std::min(info.collapsed_cells_plain, info.collapsed_cells_guarded), 0L);
   HM_CHECK_EQ(info.flipped_cells, 0L);

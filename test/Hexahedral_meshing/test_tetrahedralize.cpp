@@ -275,7 +275,9 @@ static void test_sizes_from_shape()
   const CGAL::Bbox_3 bb = tri.bbox();
   const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
                                 CGAL::square(bb.zmax() - bb.zmin()));
-  const HM::internal::Thickness_sizing sizing(tri, o.tet_size * diag, o.minimum_tet_size * diag);
+  const HM::internal::Thickness_sizing sizing(tri, o.tet_size * diag, o.minimum_tet_size * diag,
+                                              {o.thickness_fraction, o.thickness_grading},
+                                              {o.flat_thickness_fraction, o.flat_thickness_grading});
   HM_CHECK(sizing.smallest_size() < sizing.largest_size());
   CGAL::Random rng(7);
   int differ = 0, refined = 0;
@@ -295,7 +297,7 @@ static void test_sizes_from_shape()
     for(std::size_t f = 0; f < d2.size(); ++f)
       if(d2[f] <= best * (1 + 1e-9) + 1e-30)
       {
-        const double v = (std::min)(sizing.largest_size(), sizing.triangle_size(f) + sizing.grading() * std::sqrt(best));
+        const double v = (std::min)(sizing.largest_size(), sizing.triangle_size(f) + sizing.triangle_grading(f) * std::sqrt(best));
         low = (std::min)(low, v);
         high = (std::max)(high, v);
       }
@@ -308,6 +310,44 @@ static void test_sizes_from_shape()
   HM_CHECK_EQ(differ, 0);
   o.maximum_tets = 0.5 * info.estimated_tets;
   HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
+}
+
+// The sizes of a thin part follow its shape: across a thin tube (a cylinder of radius 0.05)
+// eight tets, nearly as fine at its axis as at its wall (the round rule); across a plate as
+// thin (0.06) the 2.5 tets that keep its topology (the flat rule: no singular line crosses a
+// plate).  A sizing that took one rule for both fails one of the two.
+static void test_round_and_flat_parts()
+{
+  const HM::internal::Thickness_rule round{0.12, 0.1}, flat{0.4, 0.5};
+  const HM::Triangle_soup tube = HM::make_cylinder_surface(0.05, 1., 48);
+  const HM::internal::Thickness_sizing t(tube, 0.1, 0.001, round, flat);
+  int walls = 0;
+  for(std::size_t f = 0; f < tube.triangles.size(); ++f)
+  {
+    const auto& tr = tube.triangles[f];
+    const double dz = std::abs(tube.points[tr[0]].z() - tube.points[tr[1]].z()) +
+                      std::abs(tube.points[tr[1]].z() - tube.points[tr[2]].z());
+    if(dz == 0) continue; // a cap: the tube's length under it, the largest size
+    ++walls;
+    HM_CHECK(t.triangle_grading(f) == round.grading);
+    HM_CHECK(std::abs(t.triangle_size(f) - round.fraction * 0.1) < 0.05 * round.fraction * 0.1);
+  }
+  HM_CHECK(walls > 0);
+  const HM::Triangle_soup plate = HM::internal::voxel_surface({{{0, 0, 0}}}, 1., "plate");
+  HM::Triangle_soup thin = plate;
+  for(HM::Point_3& p : thin.points) p = HM::Point_3(p.x(), p.y(), 0.06 * p.z());
+  const HM::internal::Thickness_sizing q(thin, 0.1, 0.001, round, flat);
+  int faces = 0;
+  for(std::size_t f = 0; f < thin.triangles.size(); ++f)
+  {
+    const auto& tr = thin.triangles[f];
+    if(thin.points[tr[0]].z() != thin.points[tr[1]].z() || thin.points[tr[1]].z() != thin.points[tr[2]].z()) continue;
+    ++faces;
+    HM_CHECK(q.triangle_grading(f) == flat.grading);
+    HM_CHECK(std::abs(q.triangle_size(f) - flat.fraction * 0.06) < 1e-9);
+  }
+  HM_CHECK_EQ(faces, 4);
+  std::cout << "round and flat parts: " << walls << " tube walls, " << faces << " plate faces" << std::endl;
 }
 
 // Two unit cubes 3e-5 apart (about 1e-5 of the diagonal): no tet size keeps them apart, so the mesh is
@@ -416,6 +456,7 @@ int main()
   test_surface_refinement();
   test_envelope_of_touching_parts();
   test_sizes_from_shape();
+  test_round_and_flat_parts();
   test_feature_curves();
   test_analytic_shapes();
   test_models();

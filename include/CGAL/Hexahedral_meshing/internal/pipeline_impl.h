@@ -349,7 +349,8 @@ struct Pipeline_run
   // from the surface as the tet sizes are
   void set_hex_sizes_from_shape(Map_options& mo)
   {
-    const internal::Thickness_sizing sizing(r.surface, mo.hex_edge_length, 0.25 * mo.hex_edge_length, 0.5, 0.5, false);
+    const internal::Thickness_sizing sizing(r.surface, mo.hex_edge_length, 0.25 * mo.hex_edge_length, {0.5, 0.5}, {0.5, 0.5},
+                                            false);
     mo.cell_hex_sizes.resize(r.tets.number_of_cells());
     double smallest = mo.hex_edge_length;
     long smaller = 0;

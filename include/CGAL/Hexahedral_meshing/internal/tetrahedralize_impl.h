@@ -230,7 +230,8 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   const double smallest = (std::min)(size, o.minimum_tet_size * diag);
   CGAL::Real_timer sizing_timer;
   sizing_timer.start();
-  const Thickness_sizing thickness(soup, size, smallest);
+  const Thickness_sizing thickness(soup, size, smallest, {o.thickness_fraction, o.thickness_grading},
+                                   {o.flat_thickness_fraction, o.flat_thickness_grading});
   info.seconds_sizing += sizing_timer.time();
   // Mesh_3 copies its criteria: the copies add the time of their queries to one total
   const std::shared_ptr<double> query_seconds = std::make_shared<double>(0.);
@@ -352,6 +353,10 @@ CGAL_HM_INLINE Tetrahedral_mesh tetrahedralize(const Triangle_soup& surface, con
     throw Error(INVALID_ARGUMENT, "feature scale must be in (0, 1] (relative to the bounding-box diagonal)");
   if(!(o.sliver_bound >= 0) || !(o.sliver_bound < 90))
     throw Error(INVALID_ARGUMENT, "sliver bound must be in [0, 90) degrees");
+  for(double f : {o.thickness_fraction, o.flat_thickness_fraction})
+    if(!(f > 0) || !(f <= 1)) throw Error(INVALID_ARGUMENT, "thickness fractions must be in (0, 1]");
+  for(double g : {o.thickness_grading, o.flat_thickness_grading})
+    if(!(g > 0) || !std::isfinite(g)) throw Error(INVALID_ARGUMENT, "thickness gradings must be finite numbers > 0");
 
   Triangle_soup soup = surface;
   soup.warnings.clear();

@@ -27,10 +27,21 @@ namespace CGAL {
 namespace Hexahedral_meshing {
 namespace internal {
 
-// size(p) = min(largest, s(t) + grading * d(p, t)) with t the surface triangle nearest to p
-// and s(t) = clamp(fraction * min(thickness, gap) at t, smallest, largest) (the thickness
-// alone without `gaps`): the size is small at a thin part or a narrow gap and grows with
-// the distance from it
+// How fine the tets at a thin part are: `fraction` of its width, growing by `grading` per
+// unit distance away from it
+struct Thickness_rule
+{
+  double fraction, grading;
+};
+
+// size(p) = min(largest, s(t) + g(t) * d(p, t)) with t the surface triangle nearest to p.
+// s(t) = clamp(fraction * width, smallest, largest), the width the thickness of the solid
+// under t or the gap in front of it (without `gaps`, the thickness alone), whichever gives
+// the smaller size, and g(t) that rule's grading.  A round part (a tube, a finger: some ray
+// tilted 30 degrees from the inner normal leaves it sooner than the normal one) has the
+// frame field's singular lines inside, which need several tets between them and the wall:
+// `round`; a flat one (a plate, whose tilted rays are all longer) and a gap only need to
+// keep the surface's topology: `flat`
 class Thickness_sizing
 {
   typedef Kernel::Triangle_3 Triangle_3;
@@ -43,27 +54,40 @@ class Thickness_sizing
 public:
   // `gaps`: the width of the gap in front of a triangle counts too (for tets, which must
   // keep two parts apart; hexes only need the thickness)
-  Thickness_sizing(const Triangle_soup& s, double largest, double smallest, double fraction = 0.4,
-                   double grading = 0.5, bool gaps = true)
-    : largest_(largest), grading_(grading), triangles_(new std::vector<Triangle_3>())
+  Thickness_sizing(const Triangle_soup& s, double largest, double smallest, Thickness_rule round = {0.12, 0.1},
+                   Thickness_rule flat = {0.4, 0.5}, bool gaps = true)
+    : largest_(largest), triangles_(new std::vector<Triangle_3>())
   {
     for(const auto& t : s.triangles)
       triangles_->emplace_back(s.points[t[0]], s.points[t[1]], s.points[t[2]]);
     tree_.reset(new Tree(triangles_->cbegin(), triangles_->cend()));
     tree_->accelerate_distance_queries();
     size_.assign(triangles_->size(), largest);
+    grading_.assign(triangles_->size(), flat.grading);
+    depth_.assign(triangles_->size(), 0.);
+    min_grading_ = (std::min)(round.grading, flat.grading);
     for(std::size_t f = 0; f < triangles_->size(); ++f)
     {
       const double thickness = distance_along_normal(f, -1.);
-      const double w = gaps ? (std::min)(thickness, distance_along_normal(f, 1.)) : thickness;
-      size_[f] = (std::max)(smallest, (std::min)(largest, fraction * w));
+      // the tilted rays only where the round rule would refine
+      const Thickness_rule& rule = round.fraction * thickness < largest && is_round(f, thickness) ? round : flat;
+      double size = rule.fraction * thickness, grading = rule.grading;
+      const double gap = gaps ? flat.fraction * distance_along_normal(f, 1.) : std::numeric_limits<double>::infinity();
+      if(gap < size) { size = gap; grading = flat.grading; }
+      size_[f] = (std::max)(smallest, (std::min)(largest, size));
+      grading_[f] = grading;
+      // the refined sizes reach (largest - size) / grading inside, but not beyond the
+      // middle of the part (the other wall's triangles are nearer there)
+      depth_[f] = (std::min)((largest - size_[f]) / grading, 0.5 * thickness);
     }
     mark_refined_neighbourhood();
   }
 
-  /// the tets the refinement adds to a uniform mesh at the largest size: near a triangle
-  /// whose size s is below the largest, a layer about 2 s deep meshed at size s (a regular
-  /// tet of edge s has volume s^3 / 8.5, and Mesh_3's tets are about 0.6 of that)
+  /// the tets the refinement adds to a uniform mesh at the largest size: under a triangle
+  /// of size s below the largest, the layer D deep where the size is s + g x at depth x,
+  /// with 8.5 / 0.6 / size^3 tets per volume (a regular tet of edge s has volume s^3 / 8.5,
+  /// and Mesh_3's tets are about 0.6 of that): area * 5.1 * the integral of dx / (s + g x)^3
+  /// over [0, D] (D at least 2 s, the layer Mesh_3 refines at a surface)
   double additional_tets() const
   {
     double n = 0;
@@ -71,14 +95,16 @@ public:
       if(size_[f] < largest_)
       {
         const double area = std::sqrt((*triangles_)[f].squared_area());
-        n += 0.6 * 8.5 * area * 2. * size_[f] / (size_[f] * size_[f] * size_[f]);
+        const double s = size_[f], g = grading_[f], D = (std::max)(2. * s, depth_[f]), e = s + g * D;
+        n += 0.6 * 8.5 * area * (1. / (s * s) - 1. / (e * e)) / (2. * g);
       }
     return n;
   }
 
   /// the size of triangle f (its thickness and gap, clamped)
   double triangle_size(std::size_t f) const { return size_[f]; }
-  double grading() const { return grading_; }
+  /// the growth of the size away from triangle f, per unit distance
+  double triangle_grading(std::size_t f) const { return grading_[f]; }
   double largest_size() const { return largest_; }
 
   /// the smallest size of a triangle (the finest part of the field)
@@ -100,7 +126,7 @@ public:
     const auto cp = tree_->closest_point_and_primitive(p);
     const std::size_t f = std::size_t(std::distance(triangles_->cbegin(), cp.second));
     const double d = std::sqrt(CGAL::squared_distance(p, cp.first));
-    return (std::min)(largest_, size_[f] + grading_ * d);
+    return (std::min)(largest_, size_[f] + grading_[f] * d);
   }
 
 private:
@@ -119,7 +145,7 @@ private:
         box += (*triangles_)[f].bbox();
       }
     if(!(smallest < largest_)) return; // nothing refined: the largest size everywhere
-    const double reach = (largest_ - smallest) / grading_;
+    const double reach = (largest_ - smallest) / min_grading_;
     for(int d = 0; d < 3; ++d)
     {
       low_[d] = box.min(d) - reach;
@@ -159,16 +185,52 @@ private:
     return marked_[std::size_t((c[0] * dims_[1] + c[1]) * dims_[2] + c[2])] != 0;
   }
 
-  // the distance from triangle f's centroid to the surface along its normal (side +1) or
-  // against it (-1), counting only the triangles the ray meets nearly head on (a thin wall
-  // or a gap has its two sides facing each other; a neighbour across a crease does not)
-  double distance_along_normal(std::size_t f, double side) const
+  // the unit normal of triangle f (zero if degenerate)
+  Vector_3 unit_normal(std::size_t f) const
   {
     const Triangle_3& t = (*triangles_)[f];
-    Vector_3 n = CGAL::normal(t[0], t[1], t[2]);
+    const Vector_3 n = CGAL::normal(t[0], t[1], t[2]);
     const double l = std::sqrt(n.squared_length());
-    if(!(l > 0)) return std::numeric_limits<double>::infinity();
-    n = side * n / l;
+    return l > 0 ? n / l : Vector_3(0, 0, 0);
+  }
+
+  // is the part under triangle f round: does one of four rays tilted 30 degrees from the
+  // inner normal (towards the triangle's longest edge, its opposite and the two
+  // perpendicular ways) leave the solid sooner than the normal ray?  A plate's tilted rays
+  // are all 1 / cos 30 times longer; across a tube one is cos 30 times shorter
+  bool is_round(std::size_t f, double thickness) const
+  {
+    const Vector_3 n = -unit_normal(f);
+    if(n == CGAL::NULL_VECTOR || !std::isfinite(thickness)) return false;
+    const Triangle_3& t = (*triangles_)[f];
+    int longest = 0;
+    for(int i = 1; i < 3; ++i)
+      if(CGAL::squared_distance(t[i], t[(i + 1) % 3]) > CGAL::squared_distance(t[longest], t[(longest + 1) % 3]))
+        longest = i;
+    Vector_3 u = t[(longest + 1) % 3] - t[longest];
+    u = u / std::sqrt(u.squared_length());
+    const Vector_3 v = CGAL::cross_product(n, u);
+    const double c = std::cos(CGAL_PI / 6), s = 0.5;
+    for(const Vector_3& d : {c * n + s * u, c * n - s * u, c * n + s * v, c * n - s * v})
+      if(distance_along(f, d) < thickness) return true;
+    return false;
+  }
+
+  // the distance from triangle f's centroid to the surface along its normal (side +1) or
+  // against it (-1)
+  double distance_along_normal(std::size_t f, double side) const
+  {
+    const Vector_3 n = unit_normal(f);
+    if(n == CGAL::NULL_VECTOR) return std::numeric_limits<double>::infinity();
+    return distance_along(f, side * n);
+  }
+
+  // the distance from triangle f's centroid to the surface along the unit direction n,
+  // counting only the triangles the ray meets nearly head on (a thin wall or a gap has its
+  // two sides facing each other; a neighbour across a crease does not)
+  double distance_along(std::size_t f, const Vector_3& n) const
+  {
+    const Triangle_3& t = (*triangles_)[f];
     const Point_3 c = CGAL::centroid(t[0], t[1], t[2]);
     const Ray_3 ray(c, n);
     const auto skip = [&](Iterator it) {
@@ -183,10 +245,10 @@ private:
     return q ? std::sqrt(CGAL::squared_distance(c, *q)) : std::numeric_limits<double>::infinity();
   }
 
-  double largest_, grading_;
+  double largest_, min_grading_ = 1;
   std::shared_ptr<std::vector<Triangle_3> > triangles_;
   std::shared_ptr<Tree> tree_;
-  std::vector<double> size_;
+  std::vector<double> size_, grading_, depth_;
   // the grid of `mark_refined_neighbourhood()` (empty: nothing refined)
   double low_[3] = {0, 0, 0}, cell_ = 0;
   long dims_[3] = {0, 0, 0};
