@@ -65,7 +65,6 @@ public:
     size_.assign(triangles_->size(), largest);
     grading_.assign(triangles_->size(), flat.grading);
     depth_.assign(triangles_->size(), 0.);
-    min_grading_ = (std::min)(round.grading, flat.grading);
     for(std::size_t f = 0; f < triangles_->size(); ++f)
     {
       const double thickness = distance_along_normal(f, -1.);
@@ -131,21 +130,21 @@ public:
 
 private:
   // A grid of cells marking the points within (largest - smallest size) / grading of a
-  // refined triangle (size below the largest): elsewhere size + grading * distance is at
-  // least the largest for every refined triangle, and any other gives the largest.  Cells
-  // are at least 1/64 of the refined triangles' extent, so the grid stays small
+  // refined triangle t (size below the largest) of its own (largest - size(t)) / grading(t):
+  // elsewhere size + grading * distance is at least the largest for every refined
+  // triangle, and any other gives the largest.  Cells are at least 1/64 of the refined
+  // triangles' extent, so the grid stays small
   void mark_refined_neighbourhood()
   {
-    double smallest = largest_;
+    double reach = 0;
     CGAL::Bbox_3 box;
     for(std::size_t f = 0; f < size_.size(); ++f)
       if(size_[f] < largest_)
       {
-        smallest = (std::min)(smallest, size_[f]);
+        reach = (std::max)(reach, reach_of(f));
         box += (*triangles_)[f].bbox();
       }
-    if(!(smallest < largest_)) return; // nothing refined: the largest size everywhere
-    const double reach = (largest_ - smallest) / min_grading_;
+    if(!(reach > 0)) return; // nothing refined: the largest size everywhere
     for(int d = 0; d < 3; ++d)
     {
       low_[d] = box.min(d) - reach;
@@ -159,17 +158,20 @@ private:
     {
       if(!(size_[f] < largest_)) continue;
       const CGAL::Bbox_3 b = (*triangles_)[f].bbox();
+      const double r = reach_of(f);
       std::array<long, 3> lo, hi;
       for(int d = 0; d < 3; ++d)
       {
-        lo[d] = (std::max)(0L, long(std::floor((b.min(d) - reach - low_[d]) / cell_)));
-        hi[d] = (std::min)(dims_[d] - 1, long(std::floor((b.max(d) + reach - low_[d]) / cell_)));
+        lo[d] = (std::max)(0L, long(std::floor((b.min(d) - r - low_[d]) / cell_)));
+        hi[d] = (std::min)(dims_[d] - 1, long(std::floor((b.max(d) + r - low_[d]) / cell_)));
       }
       for(long i = lo[0]; i <= hi[0]; ++i)
         for(long j = lo[1]; j <= hi[1]; ++j)
           for(long k = lo[2]; k <= hi[2]; ++k) marked_[std::size_t((i * dims_[1] + j) * dims_[2] + k)] = 1;
     }
   }
+
+  double reach_of(std::size_t f) const { return (largest_ - size_[f]) / grading_[f]; }
 
   bool near_refined(const Point_3& p) const
   {
@@ -245,7 +247,7 @@ private:
     return q ? std::sqrt(CGAL::squared_distance(c, *q)) : std::numeric_limits<double>::infinity();
   }
 
-  double largest_, min_grading_ = 1;
+  double largest_;
   std::shared_ptr<std::vector<Triangle_3> > triangles_;
   std::shared_ptr<Tree> tree_;
   std::vector<double> size_, grading_, depth_;
