@@ -365,8 +365,29 @@ static void test_two_hex_check()
   HM_CHECK_EQ(int(ok.code), int(HM::SUCCESS));
 }
 
+// Two tubes in a T: its continuous map untangles to no fold, but the rounded map re-solved
+// by least squares keeps flipped cells near the junction that no repair removes.  Started
+// from the untangled continuous map with the integers set (and one integer a step to the
+// other side), the map has none: a valid mesh, and the restart is what made it.
+static void test_tube_junction()
+{
+  const HM::Pipeline_result r = run_file(std::string(HM_DATA_DIR) + "/t-junction.off", HM::Pipeline_options());
+  hm_test::report(r.code == HM::SUCCESS, "valid hex mesh", __FILE__, __LINE__,
+                  r.report.errors.empty() ? std::string() : r.report.errors.front());
+  HM_CHECK_EQ(r.map_info.flipped_cells_untangled, 0L);
+  HM_CHECK(r.map_info.continuous_restarts > 0);
+  if(r.code != HM::SUCCESS) return;
+  const HM::Hex_mesh_check chk = HM::check_hex_mesh(r.hexes);
+  HM_CHECK(chk.valid);
+  HM_CHECK_EQ(chk.euler_characteristic, 2L);
+  HM_CHECK(r.report.quality && r.report.quality->sj_min > 0.2);
+  std::cout << "t-junction: " << r.hexes.hexes.size() << " hexes, SJ min " << r.report.quality->sj_min << ", "
+            << r.map_info.continuous_restarts << " restarts" << std::endl;
+}
+
 int main()
 {
+  test_tube_junction();
   test_two_hex_check();
   test_one_call();
   test_thin_plate();

@@ -162,6 +162,10 @@ struct Map_info
   long integer_search_moves = 0;
   /// L-BFGS iterations of the untangling and the flipped cells it repaired
   long untangling_iterations = 0, untangled_cells = 0;
+  /// rounded maps that, started from the untangled continuous map (fold-free) with the
+  /// integers set, flipped fewer cells than the map before them, and were kept (at most the
+  /// rounding's own integers and one integer vector a step from them)
+  long continuous_restarts = 0;
   /// cells with negative (flipped) or zero (degenerate) orientation in parameter space,
   /// exact predicate on the final parameters
   long flipped_cells = 0, degenerate_cells = 0;

@@ -225,9 +225,9 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   // every constraint, cannot unfold it: they would only spend the run's time
   info.collapsed = info.target_volume > 0 && std::abs(info.continuous_volume) < 1e-9 * info.target_volume;
   if(info.collapsed) repairs = false;
+  Map_candidate u; // the continuous map once untangled (empty if it was not)
   if(options.untangle_continuous && repairs && info.flipped_cells_continuous > 0 && options.untangling_iterations > 0)
   {
-    Map_candidate u;
     u.y = best.y;
     u.par = best.par;
     u.flipped = info.flipped_cells_continuous;
@@ -271,6 +271,9 @@ CGAL_HM_INLINE Integer_grid_map compute_integer_grid_map(const Tetrahedral_mesh&
   timer.reset();
   if(options.round && repairs && best.flipped > 0 && options.untangling_iterations > 0)
     untangle_rounded_map(m, E, options.untangling_iterations, best, info);
+  if(options.round && repairs && mi > 0 && best.flipped > 0 && options.untangling_iterations > 0 &&
+     !u.y.empty() && u.flipped == 0)
+    untangle_from_continuous(m, E, u, z, options.untangling_iterations, best, info);
   info.seconds_untangling = timer.time();
   copy_candidate_counts(best, info);
 

@@ -345,6 +345,49 @@ inline void untangle_rounded_map(const Tetrahedral_mesh& m, const Map_energy& E,
   info.untangled_cells = before - best.flipped;
 }
 
+// The rounded map re-solved by least squares may fold where the continuous map, once
+// untangled, did not: the quadratic energy pulls the cells near a moved integer across
+// each other.  Start instead from that fold-free map with the integers set to their
+// rounded values (each entity moves by at most half a unit) and untangle with the integers
+// kept; where cells stay flipped, the same from each integer vector one step away (a
+// rounding to the other side), untangled around the flipped cells only.  The first map
+// with fewer flipped cells than `best` replaces it (and `z`), the search stops at none
+inline void untangle_from_continuous(const Tetrahedral_mesh& m, const Map_energy& E, const Map_candidate& untangled,
+                                     std::vector<double>& z, int iterations, Map_candidate& best, Map_info& info)
+{
+  const Map_variables& X = *E.X;
+  std::vector<char> continuous(X.free, 0);
+  for(int k = 0; k < X.free; ++k) continuous[k] = !X.integer[k];
+  auto attempt = [&](const std::vector<double>& zt, bool whole) {
+    Map_candidate k;
+    k.y = untangled.y;
+    for(std::size_t i = 0; i < X.integers.size(); ++i) k.y[X.integers[i]] = zt[i];
+    assess_map(E, k);
+    if(whole)
+    {
+      Map_info local;
+      untangle_rounded_map(m, E, iterations, k, local);
+      info.untangling_iterations += local.untangling_iterations;
+    }
+    else if(k.flipped > 0)
+      untangle_locally(m, E, continuous, nullptr, iterations, k, info.untangling_iterations);
+    if(k.flipped >= best.flipped) return false;
+    best = std::move(k);
+    z = zt;
+    ++info.continuous_restarts;
+    return true;
+  };
+  attempt(z, true);
+  const std::vector<double> z0 = z;
+  for(std::size_t u = 0; u < z0.size() && best.flipped > 0; ++u)
+    for(const double d : {1., -1.})
+    {
+      std::vector<double> zt = z0;
+      zt[u] += d;
+      if(attempt(zt, false)) break;
+    }
+}
+
 } // namespace internal
 } // namespace Hexahedral_meshing
 } // namespace CGAL

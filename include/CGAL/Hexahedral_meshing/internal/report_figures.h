@@ -139,6 +139,7 @@ inline Report_figures figures_of(const Map_info& mi)
           {"map_integer_search_moves", double(mi.integer_search_moves)},
           {"map_untangling_iterations", double(mi.untangling_iterations)},
           {"map_untangled_cells", double(mi.untangled_cells)},
+          {"map_continuous_restarts", double(mi.continuous_restarts)},
           {"map_untangling_seconds", mi.seconds_untangling},
           {"map_energy_continuous", mi.energy_continuous},
           {"map_energy", mi.energy},
