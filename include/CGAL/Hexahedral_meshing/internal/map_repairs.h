@@ -350,8 +350,9 @@ inline void untangle_rounded_map(const Tetrahedral_mesh& m, const Map_energy& E,
 // each other.  Start instead from that fold-free map with the integers set to their
 // rounded values (each entity moves by at most half a unit) and untangle with the integers
 // kept; where cells stay flipped, the same from each integer vector one step away (a
-// rounding to the other side), untangled around the flipped cells only.  The first map
-// with fewer flipped cells than `best` replaces it (and `z`), the search stops at none
+// rounding to the other side), untangled around the flipped cells only (on maps of at most
+// 32 integers: each try is an untangling).  The first map with fewer flipped cells than
+// `best` replaces it (and `z`), the search stops at none
 inline void untangle_from_continuous(const Tetrahedral_mesh& m, const Map_energy& E, const Map_candidate& untangled,
                                      std::vector<double>& z, int iterations, Map_candidate& best, Map_info& info)
 {
@@ -379,7 +380,7 @@ inline void untangle_from_continuous(const Tetrahedral_mesh& m, const Map_energy
   };
   attempt(z, true);
   const std::vector<double> z0 = z;
-  for(std::size_t u = 0; u < z0.size() && best.flipped > 0; ++u)
+  for(std::size_t u = 0; z0.size() <= 32 && u < z0.size() && best.flipped > 0; ++u)
     for(const double d : {1., -1.})
     {
       std::vector<double> zt = z0;
