@@ -35,14 +35,14 @@ struct Tetrahedralization_options
   double tet_size = 0.03;
   /// the tets at a round thin part (a tube, a finger, a ball) are this fraction of its
   /// width, growing by `thickness_grading` per unit distance from its wall: about eight
-  /// tets across.  Such a part has the frame field's singular lines inside; with five or six
-  /// tets across (the torus's tube at tet sizes 0.034 to 0.04) it meshed at some sizes and
-  /// not at others, with eight its tet mesh no longer depends on `tet_size`
+  /// tets across.  Such a part has the frame field's singular lines inside, which need tets
+  /// between them and the wall; with eight the tet mesh of a tube no longer depends on
+  /// `tet_size` (user manual, sizes from the shape)
   double thickness_fraction = 0.12, thickness_grading = 0.1;
   /// the same for a flat thin part (a plate: every ray tilted from the inner normal is
   /// longer than the normal one) and a narrow gap, which only need to keep the surface's
-  /// topology: about 2.5 tets across.  (Eight across made the plates of a CAD model three
-  /// times as many tets and its map less robust.)
+  /// topology: about 2.5 tets across (no singular line crosses a plate, and more tets there
+  /// cost time without helping the map)
   double flat_thickness_fraction = 0.4, flat_thickness_grading = 0.5;
   /// the smallest tet edge length those sizes may ask for, relative to the diagonal (the
   /// lower bound that keeps the tet count finite)
