@@ -54,8 +54,9 @@ class Thickness_sizing
 public:
   // `gaps`: the width of the gap in front of a triangle counts too (for tets, which must
   // keep two parts apart; hexes only need the thickness)
-  Thickness_sizing(const Triangle_soup& s, double largest, double smallest, Thickness_rule round = {0.12, 0.1},
-                   Thickness_rule flat = {0.4, 0.5}, bool gaps = true)
+  // (the rules' values are the callers': `Tetrahedralization_options` holds the tets' ones)
+  Thickness_sizing(const Triangle_soup& s, double largest, double smallest, Thickness_rule round,
+                   Thickness_rule flat, bool gaps = true)
     : largest_(largest), triangles_(new std::vector<Triangle_3>())
   {
     for(const auto& t : s.triangles)
