@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 
 namespace HM = CGAL::Hexahedral_meshing;
@@ -186,8 +187,8 @@ static void test_cylinder()
 // a valence-3 loop in its field without diffusion) and the sphere.  Both gave thousands of
 // flipped map cells before the field's diffusion steps; now a valid mesh whose hex count
 // is the parameter volume
-static void check_curved(const std::string& input, double tet_size, long euler, double hex_size = HM::Pipeline_options().hex_size,
-                         double max_hausdorff = 0)
+static HM::Pipeline_result check_curved(const std::string& input, double tet_size, long euler,
+                                        double hex_size = HM::Pipeline_options().hex_size, double max_hausdorff = 0)
 {
   HM::Pipeline_options o;
   o.tetrahedralization.tet_size = tet_size;
@@ -195,7 +196,7 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
   const HM::Pipeline_result r = run_file(input, o);
   hm_test::report(r.code == HM::SUCCESS, "valid hex mesh", __FILE__, __LINE__,
                   input + ": " + (r.report.errors.empty() ? std::string() : r.report.errors.front()));
-  if(r.code != HM::SUCCESS) return;
+  if(r.code != HM::SUCCESS) return r;
   HM_CHECK(r.report.valid);
   const HM::Hex_mesh_check chk = HM::check_hex_mesh(r.hexes);
   hm_test::report(chk.valid, "valid hex mesh", __FILE__, __LINE__, input + ": " + chk.summary());
@@ -208,6 +209,7 @@ static void check_curved(const std::string& input, double tet_size, long euler, 
   std::cout << input << ": " << r.tets.number_of_cells() << " tets, " << r.hexes.hexes.size() << " hexes, SJ min "
             << r.report.quality->sj_min << " mean " << r.report.quality->sj_mean << ", Hausdorff "
             << r.report.quality->hausdorff_rel << std::endl;
+  return r;
 }
 
 // A plate thinner than the default hex size (0.06 across, hex size 0.071): with the map's
@@ -409,7 +411,21 @@ int main()
   // a flat crease whose angle crosses 135 degrees: crossed by two hexes along its length,
   // its sides one boundary plane of the map (closest frames switch along it, and the map
   // folds there)
-  check_curved("shape:ridge", HM::Tetrahedralization_options().tet_size, 2, HM::Pipeline_options().hex_size, 2e-3);
+  // Its two sides share a boundary plane where two hexes cross it: the map keeps that part
+  // on an integer iso-line (every edge of it), so hex vertices lie on the crease up to its
+  // ends, corners of the solid (without: the corner at x = 1 missed by 0.0036, or by 0.01
+  // with the Hausdorff distance at 2.3e-3 on another tet mesh)
+  const HM::Pipeline_result ridge =
+    check_curved("shape:ridge", HM::Tetrahedralization_options().tet_size, 2, HM::Pipeline_options().hex_size, 2e-3);
+  HM_CHECK(ridge.map_info.crease_line_edges > 0);
+  HM_CHECK_EQ(ridge.map_info.crease_line_edges_free, 0L);
+  for(const HM::Point_3& corner : {HM::Point_3(0, 0, 1), HM::Point_3(1, 0, 1)})
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const HM::Point_3& p : ridge.hexes.points) nearest = (std::min)(nearest, CGAL::squared_distance(p, corner));
+    hm_test::report(std::sqrt(nearest) < 1e-9, "a hex vertex at each end of the ridge", __FILE__, __LINE__,
+                    "nearest " + std::to_string(std::sqrt(nearest)));
+  }
   test_cylinder();
   test_cube();
   test_box_with_hole_and_order();

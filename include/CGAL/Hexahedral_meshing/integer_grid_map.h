@@ -69,6 +69,13 @@ struct Map_options
   /// sweeps of `straighten_singular_lines()` that `run_pipeline()` applies before the map
   /// (0: none); `compute_integer_grid_map()` itself does not move vertices
   int straighten_iterations = 20;
+  /// keep each flat crease that the field crosses with two hexes
+  /// (`Tetrahedral_mesh::two_hex_feature_edges`) on an integer iso-line of its boundary
+  /// plane: the coordinate across it in that plane is one integer along each edge, so the
+  /// hexes have a row of edges on the crease (its two sides share the plane, so nothing else
+  /// puts hex vertices on it; without, its ends at corners of the solid are missed).  Edges
+  /// more than 30 degrees from every frame axis are left free (counted in `Map_info`)
+  bool two_hex_crease_lines = true;
   /// `run_pipeline()` applies `separate_singular_lines()` before the straightening
   bool separate_lines = true;
   /// `run_pipeline()` applies `split_boundary_spanning_edges()` before those
@@ -205,6 +212,9 @@ struct Map_info
   /// solve), and per line the vertex where the tie was found
   long tied_lines = 0;
   std::vector<int> tied_line_vertices;
+  /// edges of two-hex creases kept on an integer iso-line (`Map_options::two_hex_crease_lines`)
+  /// and those left free (no frame axis within 30 degrees of them)
+  long crease_line_edges = 0, crease_line_edges_free = 0;
   /// the energy sum_t vol_t |J_t - F_t^T / h|^2 / sum_t vol_t / h^-2 (0 = perfect), before
   /// and after rounding
   double energy_continuous = 0, energy = 0;

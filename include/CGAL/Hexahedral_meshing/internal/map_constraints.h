@@ -237,17 +237,56 @@ struct Map_variables
 };
 
 // The rows of the map's constraints, added to `elim`.  Layout of the variables: 3 per
-// copy | 3 per cut facet (g) | 1 per boundary facet | 2 per interior singular edge; all
-// but the copies are integers
+// copy | 3 per cut facet (g) | 1 per boundary facet | 2 per interior singular edge | 1 per
+// two-hex crease edge; all but the copies are integers
 struct Map_layout
 {
   std::vector<int> cut_index;                 // per interior facet of the cut: its g block
   std::vector<std::array<int, 2> > bfacets;   // boundary facets (cell, local facet)
   std::vector<const Singular_edge*> sedges;   // interior singular edges
-  int base_g = 0, base_b = 0, base_s = 0, variables = 0;
+  // two-hex crease edges: (cell, local vertex, local vertex, aligned axis across the crease)
+  std::vector<std::array<int, 4> > creases;
+  long free_creases = 0;                      // crease edges no frame axis follows
+  int base_g = 0, base_b = 0, base_s = 0, base_k = 0, variables = 0;
 };
 
-inline Map_layout map_layout(const Tetrahedral_mesh& m, const Singularity_graph& graph, const Map_cut& cut)
+// the edges of the flat creases crossed by two hexes, each in a cell with a boundary facet
+// on it: there the facet's plane gives the normal coordinate, the frame axis nearest to the
+// edge its tangent, and the third coordinate is the one across the crease in the plane
+inline void find_crease_lines(const Tetrahedral_mesh& m, const Integer_grid_map& map, Map_layout& L)
+{
+  if(m.two_hex_feature_edges.empty() || m.frames.size() != m.number_of_cells()) return;
+  std::set<std::array<int, 2> > done;
+  const double cos30 = std::cos(CGAL_PI / 6);
+  for(const auto& bf : L.bfacets)
+  {
+    const int c = bf[0], i = bf[1];
+    const std::array<int, 3>& f = Tetrahedral_mesh::facet_local_vertices(i);
+    for(int k = 0; k < 3; ++k)
+    {
+      const int la = f[k], lb = f[(k + 1) % 3], a = m.cells[c][la], b = m.cells[c][lb];
+      const std::array<int, 2> e = {{(std::min)(a, b), (std::max)(a, b)}};
+      if(!m.is_two_hex_feature_edge(a, b) || !done.insert(e).second) continue;
+      const Point_3 &pa = m.points[a], &pb = m.points[b];
+      Eigen::Vector3d t(pb.x() - pa.x(), pb.y() - pa.y(), pb.z() - pa.z());
+      if(!(t.norm() > 0)) { ++L.free_creases; continue; }
+      t.normalize();
+      int j = 0;
+      for(int d = 1; d < 3; ++d)
+        if(std::abs(m.frames[c].col(d).dot(t)) > std::abs(m.frames[c].col(j).dot(t))) j = d;
+      const int tangent = aligned_axis(map.alignment[c], j), normal = map.boundary_axes[c][i];
+      if(tangent == normal || std::abs(m.frames[c].col(j).dot(t)) < cos30 * m.frames[c].col(j).norm())
+      {
+        ++L.free_creases;
+        continue;
+      }
+      L.creases.push_back({{c, la, lb, 3 - tangent - normal}});
+    }
+  }
+}
+
+inline Map_layout map_layout(const Tetrahedral_mesh& m, const Singularity_graph& graph, const Integer_grid_map& map,
+                             const Map_cut& cut, const Map_options& options)
 {
   const int nc = int(m.number_of_cells());
   Map_layout L;
@@ -273,7 +312,9 @@ inline Map_layout map_layout(const Tetrahedral_mesh& m, const Singularity_graph&
   L.base_g = 3 * cut.copies;
   L.base_b = L.base_g + 3 * ncut;
   L.base_s = L.base_b + int(L.bfacets.size());
-  L.variables = L.base_s + 2 * int(L.sedges.size());
+  if(options.two_hex_crease_lines && options.boundary_constraints) find_crease_lines(m, map, L);
+  L.base_k = L.base_s + 2 * int(L.sedges.size());
+  L.variables = L.base_k + int(L.creases.size());
   return L;
 }
 
@@ -365,6 +406,12 @@ inline void add_map_constraints(const Tetrahedral_mesh& m, const Integer_grid_ma
       ++j;
     }
   }
+  // two-hex creases: the coordinate across the crease is one integer at both ends
+  for(std::size_t k = 0; k < L.creases.size(); ++k)
+  {
+    const std::array<int, 4>& e = L.creases[k];
+    for(int l : {e[1], e[2]}) elim.add_row({{xvar(e[0], l, e[3]), 1.}, {L.base_k + int(k), -1.}}, 0.);
+  }
 }
 
 // the reduced variables: the free variables that matter -- those of copies (always in the
@@ -415,7 +462,9 @@ inline Map_variables eliminate_map_constraints(const Tetrahedral_mesh& m, const 
                                                const Integer_grid_map& map, const Map_cut& cut,
                                                const Map_options& options, Map_info& info)
 {
-  const Map_layout L = map_layout(m, graph, cut);
+  const Map_layout L = map_layout(m, graph, map, cut, options);
+  info.crease_line_edges = long(L.creases.size());
+  info.crease_line_edges_free = L.free_creases;
   std::vector<char> is_integer(L.variables, 0);
   std::fill(is_integer.begin() + L.base_g, is_integer.end(), 1);
   info.variables = L.variables;

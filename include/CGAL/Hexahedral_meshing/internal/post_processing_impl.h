@@ -137,6 +137,27 @@ struct Snap_targets
   }
 };
 
+// The quads' normals miss a flat crease (under 40 degrees, crossed by two hexes), and at a
+// corner where it ends they see one way fewer: a boundary vertex that the map put on a
+// feature curve or corner (to rounding: its crease is an integer iso-line there) is counted
+// as such, so that the snapping and the smoothing keep it there
+inline void mark_vertices_on_features(const Hex_mesh& h, const Tetrahedral_mesh& tets, const Snap_targets& T,
+                                      Hex_boundary& B)
+{
+  CGAL::Bbox_3 box;
+  for(const Point_3& p : tets.points) box += p.bbox();
+  const double d = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                             CGAL::square(box.zmax() - box.zmin()));
+  const double tolerance2 = CGAL::square(1e-7 * d);
+  for(std::size_t v = 0; v < h.points.size(); ++v)
+  {
+    if(!B.boundary[v] || B.ways[v] >= 3) continue;
+    for(int c : tets.feature_corners)
+      if(CGAL::squared_distance(tets.points[c], h.points[v]) <= tolerance2) B.ways[v] = 3;
+    if(B.ways[v] == 1 && !T.segs.empty() && T.stree.squared_distance(h.points[v]) <= tolerance2) B.ways[v] = 2;
+  }
+}
+
 // boundary vertices snapped to the corners, the feature curves or the surface (by how many
 // ways their quads face); the snaps of the vertices of hexes they inverted are undone,
 // until none is
@@ -321,8 +342,9 @@ CGAL_HM_INLINE void post_process(Hex_mesh& h, const Tetrahedral_mesh& tets, cons
   std::vector<int> all(nh);
   for(std::size_t i = 0; i < nh; ++i) all[i] = int(i);
   info.sj_min_before = nh ? local_quality(h, all).min : 0;
-  const Hex_boundary B(h);
+  Hex_boundary B(h);
   const Snap_targets T(tets, surface);
+  mark_vertices_on_features(h, tets, T, B);
   if(o.snap && !surface.triangles.empty()) snap_boundary(h, tets, B, T, info);
   const std::vector<std::vector<int> > neighbours = hex_vertex_neighbours(h);
   smooth_hex_vertices(h, B, T, neighbours, hexes_of, o.smoothing_iterations, info);

@@ -140,6 +140,8 @@ inline Report_figures figures_of(const Map_info& mi)
           {"map_untangling_iterations", double(mi.untangling_iterations)},
           {"map_untangled_cells", double(mi.untangled_cells)},
           {"map_continuous_restarts", double(mi.continuous_restarts)},
+          {"map_crease_line_edges", double(mi.crease_line_edges)},
+          {"map_crease_line_edges_free", double(mi.crease_line_edges_free)},
           {"map_untangling_seconds", mi.seconds_untangling},
           {"map_energy_continuous", mi.energy_continuous},
           {"map_energy", mi.energy},

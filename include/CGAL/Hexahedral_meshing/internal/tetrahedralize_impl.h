@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace CGAL {
@@ -233,13 +234,23 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   const Thickness_sizing thickness(soup, size, smallest, {o.thickness_fraction, o.thickness_grading},
                                    {o.flat_thickness_fraction, o.flat_thickness_grading});
   info.seconds_sizing += sizing_timer.time();
-  // Mesh_3 copies its criteria: the copies add the time of their queries to one total
-  const std::shared_ptr<double> query_seconds = std::make_shared<double>(0.);
-  const auto sizing = [thickness, query_seconds](const Point_3& q, int, const Mesh_3_domain::Index&) {
+  // Mesh_3 copies its criteria: the copies add the time of their queries to one total, and
+  // share the last query (a facet's size and distance criteria ask at the same point, one
+  // query in eleven here).  Sequential Mesh_3 only: the copies are not called concurrently
+  struct Sizing_state
+  {
+    double seconds = 0;
+    Point_3 last_point = Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+    double last_size = 0;
+  };
+  const std::shared_ptr<Sizing_state> state = std::make_shared<Sizing_state>();
+  const auto sizing = [thickness, state](const Point_3& q, int, const Mesh_3_domain::Index&) {
+    if(q == state->last_point) return state->last_size;
     const auto start = std::chrono::steady_clock::now();
-    const double s = thickness(q);
-    *query_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return s;
+    state->last_size = thickness(q);
+    state->last_point = q;
+    state->seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return state->last_size;
   };
   info.smallest_tet_size = thickness.smallest_size() / diag;
   info.estimated_tets = estimate_number_of_tets(soup, o.tet_size) + thickness.additional_tets();
@@ -258,7 +269,7 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
   timer.start();
   Mesh_3_c3t3 c3t3 = CGAL::make_mesh_3<Mesh_3_c3t3>(domain, criteria, p::no_perturb(), p::no_exude());
   info.seconds_mesh_3 += timer.time();
-  info.seconds_sizing += *query_seconds;
+  info.seconds_sizing += state->seconds;
   if(c3t3.number_of_cells_in_complex() == 0)
     throw Error(MESHING_FAILED, soup.name + ": Mesh_3 produced no tetrahedra (tet size too large?)");
   info.feature_polylines = std::size_t(c3t3.number_of_edges_in_complex());

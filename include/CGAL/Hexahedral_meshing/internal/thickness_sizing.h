@@ -11,10 +11,12 @@
 
 #include <CGAL/Hexahedral_meshing/Triangle_soup.h>
 #include <CGAL/Hexahedral_meshing/internal/kernel.h>
+#include <CGAL/Hexahedral_meshing/internal/triangle_ray_tree.h>
 
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <array>
@@ -45,7 +47,6 @@ struct Thickness_rule
 class Thickness_sizing
 {
   typedef Kernel::Triangle_3 Triangle_3;
-  typedef Kernel::Ray_3 Ray_3;
   typedef std::vector<Kernel::Triangle_3>::const_iterator Iterator;
   typedef CGAL::AABB_triangle_primitive<Kernel, Iterator> Primitive;
   typedef CGAL::AABB_traits<Kernel, Primitive> Traits;
@@ -60,7 +61,11 @@ public:
     : largest_(largest), triangles_(new std::vector<Triangle_3>())
   {
     for(const auto& t : s.triangles)
+    {
       triangles_->emplace_back(s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+      normals_.push_back(CGAL::normal(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
+    }
+    rays_.reset(new Triangle_ray_tree(*triangles_));
     tree_.reset(new Tree(triangles_->cbegin(), triangles_->cend()));
     tree_->accelerate_distance_queries();
     size_.assign(triangles_->size(), largest);
@@ -123,6 +128,8 @@ public:
     // far from every refined triangle the size is the largest whichever triangle is
     // nearest: no query (the same value as with it)
     if(!near_refined(p)) return largest_;
+    // (an AABB_tree query: which of equally near triangles it returns -- a point on an edge
+    // -- decides the size there, and the tet meshes of the models that mesh depend on it)
     const auto cp = tree_->closest_point_and_primitive(p);
     const std::size_t f = std::size_t(std::distance(triangles_->cbegin(), cp.second));
     const double d = std::sqrt(CGAL::squared_distance(p, cp.first));
@@ -191,10 +198,8 @@ private:
   // the unit normal of triangle f (zero if degenerate)
   Vector_3 unit_normal(std::size_t f) const
   {
-    const Triangle_3& t = (*triangles_)[f];
-    const Vector_3 n = CGAL::normal(t[0], t[1], t[2]);
-    const double l = std::sqrt(n.squared_length());
-    return l > 0 ? n / l : Vector_3(0, 0, 0);
+    const double l = std::sqrt(normals_[f].squared_length());
+    return l > 0 ? normals_[f] / l : Vector_3(0, 0, 0);
   }
 
   // is the part under triangle f round: does one of four rays tilted 30 degrees from the
@@ -235,22 +240,29 @@ private:
   {
     const Triangle_3& t = (*triangles_)[f];
     const Point_3 c = CGAL::centroid(t[0], t[1], t[2]);
-    const Ray_3 ray(c, n);
-    const auto skip = [&](Iterator it) {
-      if(std::size_t(std::distance(triangles_->cbegin(), it)) == f) return true;
-      Vector_3 m = CGAL::normal((*it)[0], (*it)[1], (*it)[2]);
+    std::vector<std::pair<double, int> > candidates;
+    rays_->first_hit_candidates(c, n, [&](int g) {
+      const Vector_3& m = normals_[std::size_t(g)];
       const double lm = std::sqrt(m.squared_length());
-      return !(lm > 0) || std::abs(m * n) < 0.5 * lm;
-    };
-    const auto hit = tree_->first_intersection(ray, skip);
-    if(!hit) return std::numeric_limits<double>::infinity();
-    const Point_3* q = boost::get<Point_3>(&hit->first);
-    return q ? std::sqrt(CGAL::squared_distance(c, *q)) : std::numeric_limits<double>::infinity();
+      return std::size_t(g) == f || !(lm > 0) || std::abs(m * n) < 0.5 * lm;
+    }, candidates);
+    // the nearest exact intersection point among them (as AABB_tree::first_intersection)
+    const Kernel::Ray_3 ray(c, n);
+    double best = std::numeric_limits<double>::infinity();
+    for(const auto& k : candidates)
+    {
+      const auto hit = CGAL::intersection(ray, (*triangles_)[std::size_t(k.second)]);
+      const Point_3* q = hit ? boost::get<Point_3>(&*hit) : nullptr;
+      if(q) best = (std::min)(best, CGAL::squared_distance(c, *q));
+    }
+    return std::sqrt(best);
   }
 
   double largest_;
   std::shared_ptr<std::vector<Triangle_3> > triangles_;
-  std::shared_ptr<Tree> tree_;
+  std::shared_ptr<Triangle_ray_tree> rays_;
+  std::shared_ptr<Tree> tree_; // for the queries
+  std::vector<Vector_3> normals_; // CGAL::normal() of each triangle (not unit)
   std::vector<double> size_, grading_, depth_;
   // the grid of `mark_refined_neighbourhood()` (empty: nothing refined)
   double low_[3] = {0, 0, 0}, cell_ = 0;
