@@ -12,6 +12,9 @@
 #include <CGAL/Hexahedral_meshing/IO/surface_io.h>
 #include <CGAL/Hexahedral_meshing/internal/thickness_sizing.h>
 #include <CGAL/Random.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 
 #include <Eigen/Geometry>
 
@@ -312,6 +315,62 @@ static void test_sizes_from_shape()
   HM_CHECK_THROWS(HM::tetrahedralize(tri, o), HM::INPUT_TOO_LARGE);
 }
 
+// The thickness rays' hierarchy hands the kernel a few candidates; the nearest exact
+// intersection among them is AABB_tree's first intersection, bit for bit (the sizes, and so
+// the tet meshes, do not change with it): rays from the triangles' centroids against their
+// normals (as the sizing casts them, the triangle itself skipped) and from random points in
+// random directions, on a surface of tubes (curved, with near-tangent hits)
+static void test_triangle_ray_tree()
+{
+  const HM::Triangle_soup s = HM::IO::read_surface(data_dir + "/t-junction.off");
+  std::vector<HM::Kernel::Triangle_3> tris;
+  for(const auto& t : s.triangles) tris.emplace_back(s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+  typedef std::vector<HM::Kernel::Triangle_3>::const_iterator Iterator;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<HM::Kernel, CGAL::AABB_triangle_primitive<HM::Kernel, Iterator> > > Tree;
+  const Tree tree(tris.cbegin(), tris.cend());
+  const HM::internal::Triangle_ray_tree rays(tris);
+  CGAL::Random rng(11);
+  const CGAL::Bbox_3 bb = s.bbox();
+  int differ = 0, hits = 0;
+  std::vector<std::pair<double, int> > candidates;
+  for(int k = 0; k < 4000; ++k)
+  {
+    const int f = k < 2000 ? int(std::size_t(k) * tris.size() / 2000) : -1;
+    Point_3 o;
+    HM::Vector_3 u;
+    if(f >= 0)
+    {
+      const HM::Kernel::Triangle_3& t = tris[std::size_t(f)];
+      o = CGAL::centroid(t[0], t[1], t[2]);
+      u = -CGAL::normal(t[0], t[1], t[2]);
+    }
+    else
+    {
+      o = Point_3(rng.get_double(bb.xmin(), bb.xmax()), rng.get_double(bb.ymin(), bb.ymax()), rng.get_double(bb.zmin(), bb.zmax()));
+      u = HM::Vector_3(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    }
+    u = u / std::sqrt(u.squared_length());
+    const HM::Kernel::Ray_3 ray(o, u);
+    const auto skip = [&](Iterator it) { return int(it - tris.cbegin()) == f; };
+    const auto first = tree.first_intersection(ray, skip);
+    const Point_3* q = first ? boost::get<Point_3>(&first->first) : nullptr;
+    const double expected = q ? CGAL::squared_distance(o, *q) : std::numeric_limits<double>::infinity();
+    rays.first_hit_candidates(o, u, [f](int g) { return g == f; }, candidates);
+    double found = std::numeric_limits<double>::infinity();
+    for(const auto& c : candidates)
+    {
+      const auto hit = CGAL::intersection(ray, tris[std::size_t(c.second)]);
+      const Point_3* h = hit ? boost::get<Point_3>(&*hit) : nullptr;
+      if(h) found = (std::min)(found, CGAL::squared_distance(o, *h));
+    }
+    hits += q != nullptr;
+    differ += !(found == expected);
+  }
+  std::cout << "ray tree: " << hits << " of 4000 rays hit, " << differ << " differ from AABB_tree" << std::endl;
+  HM_CHECK(hits > 2000);
+  HM_CHECK_EQ(differ, 0);
+}
+
 // The sizes of a thin part follow its shape: across a thin tube (a cylinder of radius 0.05)
 // eight tets, nearly as fine at its axis as at its wall (the round rule); across a plate as
 // thin (0.06) the 2.5 tets that keep its topology (the flat rule: no singular line crosses a
@@ -457,6 +516,7 @@ int main()
   test_envelope_of_touching_parts();
   test_sizes_from_shape();
   test_round_and_flat_parts();
+  test_triangle_ray_tree();
   test_feature_curves();
   test_analytic_shapes();
   test_models();
