@@ -318,6 +318,14 @@ def check_singularity_runs(hexmesh, data_dir, work):
             r = run(hexmesh, [a for a in args if a != "--quiet"], work)
             check(r.returncode == 0 and ("%d crease ends" % ends) in r.stdout + r.stderr,
                   "%s: crease ends in the progress line: %s" % (model, (r.stdout + r.stderr).strip()[-300:]))
+        # those the correction leaves are placed, so that a user sees where the field fails
+        if model == "fandisk":
+            args_c = [a for a in args if a not in ("--quiet", "singularities")] + ["correction"]
+            r = run(hexmesh, args_c, work)
+            with open(out + ".report.json") as f:
+                left = json.load(f)["details"]["crease_ends_after_correction"]
+            check(r.returncode == 0 and (left == 0 or ("%d crease ends at (" % left) in r.stdout + r.stderr),
+                  "fandisk: the crease ends after the correction, with positions: %s" % (r.stdout + r.stderr).strip()[-300:])
 
 
 def main():

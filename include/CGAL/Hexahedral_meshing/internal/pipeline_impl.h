@@ -83,7 +83,13 @@ inline std::string fold_sites(const Map_info& mi, const Tetrahedral_mesh& m, con
 inline std::string map_failure_message(const Map_info& mi, const Tetrahedral_mesh& m, const Singularity_graph& g,
                                        bool repair_when_pinned)
 {
-  const std::string flipped = std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding";
+  // a crease end is no hex mesh's: the map cannot be valid with one, say so first
+  const std::string flipped =
+    std::to_string(mi.flipped_cells) + " cells are flipped in parameter space after rounding" +
+    (g.crease_ends.empty() ? std::string()
+                           : "; the frame field has " + std::to_string(g.crease_ends.size()) +
+                               " crease ends (a crease crossed by one hex that stops inside a smooth surface, which no "
+                               "hex mesh has), at " + positions(m, g.crease_ends));
   const std::string tied =
     mi.tied_lines > 0 ? "; " + std::to_string(mi.tied_lines) + " interior singular lines lie in a boundary plane "
                         "whatever the solve, e.g. through " + positions(m, mi.tied_line_vertices)
@@ -338,8 +344,9 @@ struct Pipeline_run
                  " zigzags, " + std::to_string(corr.after.fold) + " surface folds" +
                  (r.singularities_after.crease_ends.empty()
                     ? std::string()
-                    : ", " + std::to_string(r.singularities_after.crease_ends.size()) +
-                        " crease ends (not meshable: the map will fail there)") +
+                    : ", " + std::to_string(r.singularities_after.crease_ends.size()) + " crease ends at " +
+                        internal::positions(r.tets, r.singularities_after.crease_ends) +
+                        " (not meshable: the map will fail there)") +
                  "; max matched angle " + internal::fixed(corr.matched_angle_before, 1) + " -> " +
                  internal::fixed(corr.matched_angle_after_correction, 1) + " -> " +
                  internal::fixed(corr.matched_angle_after_resmoothing, 1) + " deg");
