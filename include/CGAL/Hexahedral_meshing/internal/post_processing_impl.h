@@ -144,11 +144,7 @@ struct Snap_targets
 inline void mark_vertices_on_features(const Hex_mesh& h, const Tetrahedral_mesh& tets, const Snap_targets& T,
                                       Hex_boundary& B)
 {
-  CGAL::Bbox_3 box;
-  for(const Point_3& p : tets.points) box += p.bbox();
-  const double d = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                             CGAL::square(box.zmax() - box.zmin()));
-  const double tolerance2 = CGAL::square(1e-7 * d);
+  const double tolerance2 = CGAL::square(1e-7 * tets.bbox_diagonal());
   for(std::size_t v = 0; v < h.points.size(); ++v)
   {
     if(!B.boundary[v] || B.ways[v] >= 3) continue;

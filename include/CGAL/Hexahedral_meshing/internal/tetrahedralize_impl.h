@@ -235,8 +235,8 @@ inline Tetrahedral_mesh mesh_checked_surface(const Triangle_soup& soup, long eul
                                    {o.flat_thickness_fraction, o.flat_thickness_grading});
   info.seconds_sizing += sizing_timer.time();
   // Mesh_3 copies its criteria: the copies add the time of their queries to one total, and
-  // share the last query (a facet's size and distance criteria ask at the same point, one
-  // query in eleven here).  Sequential Mesh_3 only: the copies are not called concurrently
+  // share the last query (a facet's size and distance criteria ask at the same point).
+  // Sequential Mesh_3 only: the copies are not called concurrently
   struct Sizing_state
   {
     double seconds = 0;

@@ -5,8 +5,8 @@
 // The first triangle along a ray, for the thickness rays of the sizing field (up to six per
 // surface triangle).  A bounding-volume hierarchy in doubles, visited nearer box first,
 // narrows the triangles down to the few that may be hit first; the caller decides among
-// them with the kernel, so the answer is an AABB_tree's, in about half its time (most of
-// which its filtered ray-box and ray-triangle tests take).
+// them with the kernel, so the answer is an AABB_tree's, faster (an AABB_tree ray spends
+// most of its time in filtered ray-box and ray-triangle tests).
 #ifndef CGAL_HEXAHEDRAL_MESHING_INTERNAL_TRIANGLE_RAY_TREE_H
 #define CGAL_HEXAHEDRAL_MESHING_INTERNAL_TRIANGLE_RAY_TREE_H
 
@@ -35,7 +35,6 @@ class Triangle_ray_tree
   };
 
 public:
-  Triangle_ray_tree() {}
   explicit Triangle_ray_tree(const std::vector<Kernel::Triangle_3>& triangles)
   {
     for(const auto& t : triangles)
@@ -46,7 +45,7 @@ public:
   }
 
   /// the triangles that the ray from `o` along the unit direction `u` may meet first among
-  /// those for which `skip(index)` is false, nearest first (ray parameter, index): every
+  /// those for which `skip(index)` is false, as (ray parameter, index): every
   /// triangle that the test in doubles, widened by 1e-9 of its edges, finds no farther than
   /// 1e-6 (relative) beyond the nearest clear hit.  The first exact intersection is among
   /// them, for the caller to find with exact predicates; empty if the ray meets nothing
@@ -92,7 +91,6 @@ public:
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                     [b](const std::pair<double, int>& c) { return !(c.first <= b); }),
                      candidates.end());
-    std::sort(candidates.begin(), candidates.end());
   }
 
 private:
